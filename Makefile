@@ -1,0 +1,90 @@
+# Social navigation workspace — the two commands a newcomer needs are `make demo` and `make test`.
+# Every target does its own prerequisites, is idempotent and is quick when they are already done:
+#   setup  apt-get the Debian ROS 1 packages (tools/apt-packages.txt) and make .venv
+#          (/usr/bin/python3 -m venv --system-site-packages + pinned requirements.txt)
+#   build  catkin workspace (repo root = source space) in build/ and devel/, Release
+#   test   every pytest, gtest and rostest; non-zero exit when anything fails
+#   demo   headless demo (GUI=1 adds rviz)
+#   bench  benchmark tables (median of repeated runs)
+SHELL := /bin/bash
+ROOT := $(CURDIR)
+VENV := $(ROOT)/.venv
+PY := $(VENV)/bin/python
+BUILD := $(ROOT)/build
+DEVEL := $(ROOT)/devel
+STAMPS := $(ROOT)/.stamps
+JOBS ?= $(shell nproc)
+GUI ?= 0
+# The venv first, then Debian's /usr/bin: `python3` must be the venv's (rospy + PyPI packages), never
+# pyenv's. catkin's CMake helpers get the same interpreter through -DPYTHON_EXECUTABLE.
+export PATH := $(VENV)/bin:/usr/bin:/bin:$(PATH)
+export ROS_HOME := $(BUILD)/ros_home
+export ROS_LOG_DIR := $(BUILD)/ros_home/log
+SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
+APT_PACKAGES := $(shell grep -v '^\s*\#' tools/apt-packages.txt | grep -v '^\s*$$')
+APT_GUI_PACKAGES := $(shell grep -v '^\s*\#' tools/apt-packages-gui.txt | grep -v '^\s*$$')
+
+.PHONY: setup setup-apt setup-gui build test demo bench soak clean help
+.DEFAULT_GOAL := help
+
+help:
+	@echo "make demo    run the headless demo (GUI=1 also opens rviz)"
+	@echo "make test    build and run every pytest, gtest and rostest"
+	@echo "make bench   print the benchmark tables"
+	@echo "make setup   install Debian packages and the Python venv only"
+	@echo "make build   setup + catkin build (Release)"
+
+# --- setup -----------------------------------------------------------------------------------------
+# apt: only when a listed package is missing (dpkg-query is fast), so a second run costs ~0.1 s.
+setup-apt:
+	@missing=$$(for p in $(APT_PACKAGES); do \
+	  dpkg-query -W -f='$${db:Status-Abbrev}' $$p 2>/dev/null | grep -q '^ii' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "setup: installing Debian packages: $$(echo $$missing | tr '\n' ' ')"; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing >/dev/null \
+	  || { echo "setup: apt-get install failed" >&2; exit 1; }; \
+	fi
+
+setup-gui: setup-apt
+	@missing=$$(for p in $(APT_GUI_PACKAGES); do dpkg-query -W -f='$${db:Status-Abbrev}' $$p 2>/dev/null | grep -q '^ii' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing >/dev/null; \
+	fi
+
+$(STAMPS)/venv: requirements.txt | setup-apt
+	@mkdir -p $(STAMPS)
+	@[ -x $(PY) ] || /usr/bin/python3 -m venv --system-site-packages $(VENV)
+	@echo "setup: pip install -r requirements.txt into .venv"
+	@$(PY) -m pip install -q --disable-pip-version-check -r requirements.txt
+	@touch $(VENV)/CATKIN_IGNORE $@
+
+setup: setup-apt $(STAMPS)/venv
+
+# --- build -----------------------------------------------------------------------------------------
+$(BUILD)/Makefile: CMakeLists.txt | setup
+	@mkdir -p $(BUILD) && touch $(BUILD)/CATKIN_IGNORE
+	cd $(BUILD) && cmake $(ROOT) -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=$(PY) \
+	  -DCATKIN_DEVEL_PREFIX=$(DEVEL) -DCATKIN_ENABLE_TESTING=ON > $(BUILD)/cmake.log \
+	  || { tail -50 $(BUILD)/cmake.log; exit 1; }
+
+build: setup $(BUILD)/Makefile
+	@echo "build: catkin workspace (Release, -j$(JOBS)), log in build/build.log"
+	@$(MAKE) --no-print-directory -C $(BUILD) -j$(JOBS) > $(BUILD)/build.log 2>&1 \
+	  || { grep -n -E 'error|Error' $(BUILD)/build.log | head -40; tail -20 $(BUILD)/build.log; exit 1; }
+	@touch $(DEVEL)/CATKIN_IGNORE
+	@n=$$(grep -c 'warning:' $(BUILD)/build.log); [ "$$n" -eq 0 ] || echo "build: $$n compiler warnings (see build/build.log)"
+
+# --- test ------------------------------------------------------------------------------------------
+test: build
+	@tools/run_tests.sh
+
+# --- demo / bench ----------------------------------------------------------------------------------
+demo: build $(if $(filter 1,$(GUI)),setup-gui)
+	@GUI=$(GUI) tools/run_demo.sh
+
+bench: build
+	@tools/run_bench.sh
+
+clean:
+	rm -rf $(BUILD) $(DEVEL) $(STAMPS)

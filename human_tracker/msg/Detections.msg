@@ -1,0 +1,3 @@
+# All detections of one sensor frame (one scan, one image); stamp = measurement time.
+Header header
+Detection[] detections

@@ -1,0 +1,1 @@
+"""Thin ROS 1 glue of human_tracker: parameters, subscriptions, TF, message conversion, publishing."""
