@@ -69,22 +69,22 @@ $(BUILD)/Makefile: CMakeLists.txt | setup
 	  || { tail -50 $(BUILD)/cmake.log; exit 1; }
 
 build: setup $(BUILD)/Makefile
-	@echo "build: catkin workspace (Release, -j$(JOBS)), log in build/build.log"
+	@echo "build: catkin workspace (Release, -j$(JOBS)), log in $(BUILD)/build.log"
 	@$(MAKE) --no-print-directory -C $(BUILD) -j$(JOBS) > $(BUILD)/build.log 2>&1 \
 	  || { grep -n -E 'error|Error' $(BUILD)/build.log | head -40; tail -20 $(BUILD)/build.log; exit 1; }
 	@touch $(DEVEL)/CATKIN_IGNORE
-	@n=$$(grep -c 'warning:' $(BUILD)/build.log); [ "$$n" -eq 0 ] || echo "build: $$n compiler warnings (see build/build.log)"
+	@n=$$(grep -c 'warning:' $(BUILD)/build.log); [ "$$n" -eq 0 ] || echo "build: $$n compiler warnings (see $(BUILD)/build.log)"
 
 # --- test ------------------------------------------------------------------------------------------
 test: build
-	@tools/run_tests.sh
+	@BUILD=$(BUILD) DEVEL=$(DEVEL) tools/run_tests.sh
 
 # --- demo / bench ----------------------------------------------------------------------------------
 demo: build $(if $(filter 1,$(GUI)),setup-gui)
-	@GUI=$(GUI) tools/run_demo.sh
+	@BUILD=$(BUILD) DEVEL=$(DEVEL) GUI=$(GUI) tools/run_demo.sh
 
 bench: build
-	@tools/run_bench.sh
+	@BUILD=$(BUILD) DEVEL=$(DEVEL) tools/run_bench.sh
 
 clean:
 	rm -rf $(BUILD) $(DEVEL) $(STAMPS)

@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""rostest of costmap_node: static map + social layer wiring, expiry, clearing and bad parameters."""
+import math
+import subprocess
+import time
+import unittest
+
+import rospy
+import rostest
+from human_tracker.msg import People, Person
+from nav_msgs.msg import OccupancyGrid
+
+AMPLITUDE, CUTOFF, SIGMA_STATIC = 252.0, 10.0, 0.5
+
+
+def occupancy_of(cost):
+    """costmap_2d's cost -> OccupancyGrid translation."""
+    if cost == 0:
+        return 0
+    if cost == 253:
+        return 99
+    if cost == 254:
+        return 100
+    return 1 + (97 * (cost - 1)) // 251
+
+
+class CostmapNodeTest(unittest.TestCase):
+    def setUp(self):
+        self.grid = None
+        rospy.Subscriber("/costmap/costmap", OccupancyGrid, self._on_grid)
+        self.people_pub = rospy.Publisher("/people", People, queue_size=1)
+        self.map_pub = rospy.Publisher("/map", OccupancyGrid, queue_size=1, latch=True)
+        m = OccupancyGrid()
+        m.header.frame_id = "map"
+        m.info.resolution = 0.05
+        m.info.width, m.info.height = 120, 80  # 6 x 4 m
+        m.info.origin.orientation.w = 1.0
+        data = [0] * (120 * 80)
+        for i in range(120):  # walls along the bottom and top edges
+            data[i] = 100
+            data[79 * 120 + i] = 100
+        data[40 * 120 + 110] = -1  # one unknown cell
+        m.data = data
+        self.map_pub.publish(m)
+
+    def _on_grid(self, msg):
+        self.grid = msg
+
+    def value_at(self, x, y):
+        g = self.grid
+        i = int((x - g.info.origin.position.x) / g.info.resolution)
+        j = int((y - g.info.origin.position.y) / g.info.resolution)
+        return g.data[j * g.info.width + i]
+
+    def publish_people(self, people, stamp=None):
+        msg = People()
+        msg.header.frame_id = "map"
+        msg.header.stamp = stamp or rospy.Time.now()
+        for k, (x, y, vx, vy) in enumerate(people):
+            p = Person()
+            p.id = k
+            p.position.x, p.position.y = x, y
+            p.velocity.x, p.velocity.y = vx, vy
+            msg.people.append(p)
+        self.people_pub.publish(msg)
+
+    def wait_for(self, predicate, people=None, timeout=15.0):
+        end = time.time() + timeout
+        while time.time() < end and not rospy.is_shutdown():
+            if people is not None:
+                self.publish_people(people)
+            if self.grid is not None and predicate():
+                return True
+            time.sleep(0.1)
+        return False
+
+    def test_standing_and_walking_people_then_empty_then_stale(self):
+        standing = (1.025, 2.025, 0.0, 0.0)
+        walking = (4.025, 2.025, 1.0, 0.0)  # 1 m/s along +x: sigma_h 2.0, sigma_r 1.0
+        people = [standing, walking]
+        self.assertTrue(self.wait_for(lambda: self.value_at(1.025, 2.025) == 100, people),
+                        "standing person's body never became lethal")
+        # Static map walls are lethal and the unknown cell is unknown.
+        self.assertEqual(self.value_at(3.0, 0.01), 100)
+        # Round Gaussian of the standing person at 0.5 m.
+        d = 0.5
+        cost = math.floor(AMPLITUDE * math.exp(-d * d / (2 * SIGMA_STATIC ** 2)) + 0.5)
+        self.assertEqual(self.value_at(1.025 + d, 2.025), occupancy_of(cost))
+        self.assertEqual(self.value_at(1.025, 2.025 - d), occupancy_of(cost))
+        # Egg of the walking person: 1 m in front costs more than 1 m behind.
+        front, rear = self.value_at(5.025, 2.025), self.value_at(3.025, 2.025)
+        expected_front = math.floor(AMPLITUDE * math.exp(-1.0 / (2 * 2.0 ** 2)) + 0.5)
+        expected_rear = math.floor(AMPLITUDE * math.exp(-1.0 / (2 * 1.0 ** 2)) + 0.5)
+        self.assertEqual(front, occupancy_of(expected_front))
+        self.assertEqual(rear, occupancy_of(expected_rear))
+        self.assertGreater(front, rear)
+
+        # An empty People clears the layer.
+        self.assertTrue(self.wait_for(lambda: self.value_at(1.025, 2.025) == 0 and self.value_at(5.025, 2.025) == 0,
+                                      []), "empty People did not clear the layer")
+
+        # People stamped 5 s ago are older than keep_time (1 s): nothing is drawn.
+        self.publish_people([standing], stamp=rospy.Time.now() - rospy.Duration(5.0))
+        time.sleep(1.0)
+        self.assertEqual(self.value_at(1.025, 2.025), 0, "stale people were drawn")
+
+        # People who stop being published expire after keep_time.
+        self.assertTrue(self.wait_for(lambda: self.value_at(1.025, 2.025) == 100, [standing]))
+        self.assertTrue(self.wait_for(lambda: self.value_at(1.025, 2.025) == 0, None, timeout=5.0),
+                        "people did not expire after keep_time")
+
+    def test_bad_parameter_refuses_to_start_naming_it(self):
+        rospy.set_param("/bad_costmap/plugins", [{"name": "social", "type": "social_layer::SocialLayer"}])
+        rospy.set_param("/bad_costmap/social/amplitude", 300.0)
+        rospy.set_param("/bad_costmap/global_frame", "map")
+        proc = subprocess.run(["rosrun", "social_layer", "costmap_node", "__name:=bad_costmap"],
+                              capture_output=True, text=True, timeout=30)
+        self.assertNotEqual(proc.returncode, 0)
+        self.assertIn("amplitude", proc.stdout + proc.stderr)
+        rospy.set_param("/bad_costmap/social/amplitude", 200.0)
+        rospy.set_param("/bad_costmap/resolution", 0.0)
+        proc = subprocess.run(["rosrun", "social_layer", "costmap_node", "__name:=bad_costmap"],
+                              capture_output=True, text=True, timeout=30)
+        self.assertNotEqual(proc.returncode, 0)
+        self.assertIn("resolution", proc.stdout + proc.stderr)
+
+
+if __name__ == "__main__":
+    rospy.init_node("costmap_node_rostest")
+    rostest.rosrun("social_layer", "costmap_node", CostmapNodeTest)
