@@ -1,0 +1,1 @@
+"""social_sim: the built-in simulated world (legged pedestrians, LiDAR, camera emulation, robot)."""

@@ -1,0 +1,1 @@
+"""Thin ROS glue around :mod:`social_sim.core`."""
