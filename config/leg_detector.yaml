@@ -1,0 +1,50 @@
+# leg_detector node parameters (private namespace ~). Mirrors
+# human_tracker/src/human_tracker/core/leg_params.py (LegDetectorParams); a unit test checks that
+# every key and default here equals the dataclass. Unknown or out-of-range keys stop the node at
+# startup with the key named.
+
+# Euclidean gap between consecutive valid beams that starts a new cluster.
+# unit: m; range: > 0; default: 0.13 (the value the training labels were made with)
+cluster_distance: 0.13
+
+# Clusters with fewer points are ignored.
+# unit: points; range: integer >= 3 (the features need three points); default: 3
+min_points_per_cluster: 3
+
+# Clusters whose median point is farther from the laser are not classified.
+# unit: m; range: > 0; default: 8.0
+max_detect_distance: 8.0
+
+# A cluster is a leg when the classifier's leg probability is at least this.
+# unit: probability; range: [0, 1]; default: 0.7 (see models/leg_classifier_MODEL_CARD.md)
+leg_probability_threshold: 0.7
+
+# Two legs whose centroids are at most this far apart form one person (at their midpoint).
+# unit: m; range: > 0; default: 0.6
+max_leg_pair_distance: 0.6
+
+# A person seen as a single leg gets confidence = leg probability * this (pairs get
+# 1 - (1 - p1)(1 - p2)).
+# unit: factor; range: (0, 1]; default: 0.5
+lone_leg_confidence_scale: 0.5
+
+# Whether a leg without a partner is reported as a (low-confidence) person.
+# unit: bool; default: true
+publish_lone_legs: true
+
+# Standard deviation added isotropically to every detection's covariance (on top of the cluster
+# spread).
+# unit: m; range: > 0; default: 0.05
+position_std_floor: 0.05
+
+# Extra isotropic standard deviation of a lone-leg person: the body centre is beside the leg.
+# unit: m; range: >= 0; default: 0.15
+lone_leg_position_std: 0.15
+
+# ONNX leg classifier file; empty = the package's models/leg_classifier.onnx.
+# unit: path; default: ""
+model_path: ""
+
+# onnxruntime intra-op threads for the classifier.
+# unit: threads; range: integer in [1, 16]; default: 1
+inference_threads: 1

@@ -1,0 +1,147 @@
+"""Leg detector pipeline: scan arrays -> clusters -> features -> leg probabilities -> persons (ROS-free).
+
+The node converts ``sensor_msgs/LaserScan`` to :class:`Scan`, calls :meth:`LegDetector.detect` and
+publishes the result; the benchmark calls the stages one by one to time them.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import numpy as np
+
+from human_tracker.core.leg_classifier import LegClassifier
+from human_tracker.core.leg_features import FEATURE_NAMES, compute_features
+from human_tracker.core.leg_pairing import Leg, pair_legs
+from human_tracker.core.leg_params import LegDetectorParams
+from human_tracker.core.scan_clustering import (ScanClusters, cluster_scan, scan_geometry_problem,
+                                                valid_beam_mask)
+from human_tracker.core.types import Detection
+
+_DISTANCE_COLUMN = FEATURE_NAMES.index("distance")
+
+
+@dataclass(frozen=True)
+class Scan:
+    """A 2D laser scan as plain numbers (the fields of ``sensor_msgs/LaserScan`` we use).
+
+    Attributes
+    ----------
+    ranges : np.ndarray, shape (N,)
+        Ranges in metres (NaN/inf allowed: such beams are skipped).
+    angle_min, angle_max, angle_increment : float
+        Radians in the scan frame; ``angle_increment`` may be negative.
+    range_min, range_max : float
+        Valid range interval in metres.
+    """
+
+    ranges: np.ndarray
+    angle_min: float
+    angle_max: float
+    angle_increment: float
+    range_min: float
+    range_max: float
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "ranges", np.asarray(self.ranges, dtype=float).ravel())
+
+
+@dataclass(frozen=True)
+class LegDetectionResult:
+    """Everything the detector found in one scan.
+
+    Attributes
+    ----------
+    people : list of Detection
+        Person detections in the scan frame (empty when nobody or when the scan was rejected).
+    legs : list of Leg
+        Clusters classified as legs.
+    clusters : ScanClusters
+        All clusters of the scan.
+    probabilities : np.ndarray, shape (K,)
+        Leg probability per cluster; NaN for clusters beyond ``max_detect_distance`` (not classified).
+    n_valid_beams : int
+        Beams with a finite range inside [range_min, range_max].
+    problem : str or None
+        Why the scan was rejected as malformed (then everything else is empty), else None.
+    """
+
+    people: List[Detection] = field(default_factory=list)
+    legs: List[Leg] = field(default_factory=list)
+    clusters: ScanClusters = field(default_factory=ScanClusters.empty)
+    probabilities: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    n_valid_beams: int = 0
+    problem: Optional[str] = None
+
+
+def count_valid_beams(scan: Scan) -> int:
+    """Beams of ``scan`` with a finite range inside [range_min, range_max]."""
+    return int(np.count_nonzero(valid_beam_mask(scan.ranges, scan.range_min, scan.range_max)))
+
+
+class LegDetector:
+    """Detect persons from their legs in 2D laser scans.
+
+    Parameters
+    ----------
+    params : LegDetectorParams
+        Validated parameters.
+    classifier : LegClassifier
+        The leg/non-leg model (anything with ``predict_proba(features) -> (K,)``).
+    """
+
+    def __init__(self, params: LegDetectorParams, classifier: LegClassifier) -> None:
+        params.validate()
+        self.params = params
+        self.classifier = classifier
+
+    def cluster(self, scan: Scan) -> ScanClusters:
+        """Stage 1: clusters of the valid beams (scan must be well formed, see :meth:`detect`)."""
+        return cluster_scan(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
+                            scan.range_max, gap=self.params.cluster_distance,
+                            min_points=self.params.min_points_per_cluster)
+
+    def classify(self, features: np.ndarray) -> np.ndarray:
+        """Stage 3: leg probability per feature row, NaN beyond ``max_detect_distance``."""
+        probabilities = np.full(features.shape[0], np.nan)
+        near = features[:, _DISTANCE_COLUMN] <= self.params.max_detect_distance
+        probabilities[near] = self.classifier.predict_proba(features[near])
+        return probabilities
+
+    def legs(self, clusters: ScanClusters, probabilities: np.ndarray) -> List[Leg]:
+        """Stage 4: clusters whose probability reaches the threshold, with centroid and spread."""
+        with np.errstate(invalid="ignore"):
+            chosen = np.flatnonzero(probabilities >= self.params.leg_probability_threshold)
+        centroids = clusters.centroids()
+        legs = []
+        for k in chosen:
+            pts = clusters.cluster_points(int(k))
+            legs.append(Leg(position=centroids[k], covariance=np.cov(pts, rowvar=False),
+                            probability=float(probabilities[k]), cluster_index=int(k)))
+        return legs
+
+    def detect(self, scan: Scan) -> LegDetectionResult:
+        """Run the whole pipeline on one scan.
+
+        Parameters
+        ----------
+        scan : Scan
+            Scan in its own frame.
+
+        Returns
+        -------
+        LegDetectionResult
+            With ``problem`` set (and no detections) when the scan is empty or its beam count does
+            not match its angles; an all-invalid scan is not a problem, just ``n_valid_beams == 0``.
+        """
+        problem = scan_geometry_problem(scan.ranges.size, scan.angle_min, scan.angle_max,
+                                        scan.angle_increment)
+        if problem is not None:
+            return LegDetectionResult(problem=problem)
+        n_valid = count_valid_beams(scan)
+        clusters = self.cluster(scan)
+        features = compute_features(clusters)
+        probabilities = self.classify(features)
+        legs = self.legs(clusters, probabilities)
+        return LegDetectionResult(people=pair_legs(legs, self.params), legs=legs, clusters=clusters,
+                                  probabilities=probabilities, n_valid_beams=n_valid)

@@ -1,0 +1,91 @@
+"""Leg pairing: classified leg clusters -> person detections (ROS-free).
+
+Two legs whose centroids are within ``max_leg_pair_distance`` are one person at their midpoint; the
+person's confidence ``1 - (1 - p1)(1 - p2)`` is higher than either leg's, because two independent
+leg-shaped clusters side by side are rarer in clutter than one. Pairs are formed greedily, closest
+first, so each leg belongs to at most one person. A leg without a partner (the other one occluded) is
+a person of lower confidence ``p * lone_leg_confidence_scale`` whose body centre is somewhere beside
+the leg, hence its extra position variance.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import List
+
+import numpy as np
+
+from human_tracker.core.leg_params import LegDetectorParams
+from human_tracker.core.types import SOURCE_LIDAR, Detection
+
+
+@dataclass(frozen=True)
+class Leg:
+    """One cluster classified as a leg.
+
+    Attributes
+    ----------
+    position : np.ndarray, shape (2,)
+        Cluster centroid in metres, scan frame.
+    covariance : np.ndarray, shape (2, 2)
+        Sample covariance of the cluster's points (their spread) in m^2, scan frame.
+    probability : float
+        Classifier probability that the cluster is a leg, 0..1.
+    cluster_index : int
+        Index of the cluster in the scan's :class:`~human_tracker.core.scan_clustering.ScanClusters`.
+    """
+
+    position: np.ndarray
+    covariance: np.ndarray
+    probability: float
+    cluster_index: int
+
+
+def pair_legs(legs: List[Leg], params: LegDetectorParams) -> List[Detection]:
+    """Group legs into person detections.
+
+    Parameters
+    ----------
+    legs : list of Leg
+        Legs of one scan, scan frame.
+    params : LegDetectorParams
+        Uses ``max_leg_pair_distance``, ``lone_leg_confidence_scale``, ``publish_lone_legs``,
+        ``position_std_floor`` and ``lone_leg_position_std``.
+
+    Returns
+    -------
+    list of Detection
+        Persons (z = 0) in the scan frame, ``SOURCE_LIDAR``; pairs first, closest pair first.
+    """
+    n = len(legs)
+    if n == 0:
+        return []
+    pos = np.array([leg.position for leg in legs], dtype=float)
+    floor = params.position_std_floor ** 2 * np.eye(2)
+    dist = np.linalg.norm(pos[:, None, :] - pos[None, :, :], axis=2)
+    ii, jj = np.triu_indices(n, k=1)
+    close = dist[ii, jj] <= params.max_leg_pair_distance
+    ii, jj = ii[close], jj[close]
+    order = np.argsort(dist[ii, jj], kind="stable")
+
+    used = np.zeros(n, dtype=bool)
+    people: List[Detection] = []
+    for i, j in zip(ii[order], jj[order]):
+        if used[i] or used[j]:
+            continue
+        used[i] = used[j] = True
+        a, b = legs[i], legs[j]
+        # Midpoint of two independent centroid estimates: Var = (C1 + C2) / 4.
+        cov = 0.25 * (a.covariance + b.covariance) + floor
+        conf = 1.0 - (1.0 - a.probability) * (1.0 - b.probability)
+        mid = 0.5 * (a.position + b.position)
+        people.append(Detection(np.array([mid[0], mid[1], 0.0]), cov, float(conf), SOURCE_LIDAR))
+
+    if params.publish_lone_legs:
+        lone_var = params.lone_leg_position_std ** 2 * np.eye(2)
+        for i in np.flatnonzero(~used):
+            leg = legs[i]
+            people.append(Detection(np.array([leg.position[0], leg.position[1], 0.0]),
+                                    leg.covariance + floor + lone_var,
+                                    float(leg.probability * params.lone_leg_confidence_scale),
+                                    SOURCE_LIDAR))
+    return people

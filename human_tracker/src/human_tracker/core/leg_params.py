@@ -1,0 +1,79 @@
+"""Parameters of the leg detector (clustering, classification, pairing); mirrored by config/leg_detector.yaml."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from human_tracker.core.params import require
+
+
+@dataclass(frozen=True)
+class LegDetectorParams:
+    """Leg detector parameters; see ``config/leg_detector.yaml`` for each key's meaning and range.
+
+    Attributes
+    ----------
+    cluster_distance : float
+        m; consecutive valid points farther apart than this start a new cluster.
+    min_points_per_cluster : int
+        Clusters with fewer points are ignored (>= 3, the features need three points).
+    max_detect_distance : float
+        m; clusters whose median is farther from the laser are not classified.
+    leg_probability_threshold : float
+        A cluster is a leg when the classifier's probability is at least this.
+    max_leg_pair_distance : float
+        m; two legs whose centroids are at most this far apart form one person.
+    lone_leg_confidence_scale : float
+        A person seen as a single leg gets confidence = leg probability * this.
+    publish_lone_legs : bool
+        Whether a leg without a partner is reported as a person at all.
+    position_std_floor : float
+        m; standard deviation added isotropically to every detection's covariance.
+    lone_leg_position_std : float
+        m; extra isotropic standard deviation of a lone-leg person (the body centre is beside it).
+    model_path : str
+        ONNX leg classifier; empty means the package's ``models/leg_classifier.onnx``.
+    inference_threads : int
+        onnxruntime intra-op threads.
+    """
+
+    cluster_distance: float = 0.13
+    min_points_per_cluster: int = 3
+    max_detect_distance: float = 8.0
+    leg_probability_threshold: float = 0.7
+    max_leg_pair_distance: float = 0.6
+    lone_leg_confidence_scale: float = 0.5
+    publish_lone_legs: bool = True
+    position_std_floor: float = 0.05
+    lone_leg_position_std: float = 0.15
+    model_path: str = ""
+    inference_threads: int = 1
+
+    def validate(self) -> None:
+        """Raise :class:`~human_tracker.core.params.ParameterError` naming the first bad key."""
+        def positive(name: str) -> None:
+            value = getattr(self, name)
+            require(math.isfinite(value) and value > 0, name, f"must be a finite number > 0, got {value}")
+
+        def unit_interval(name: str, allow_zero: bool) -> None:
+            value = getattr(self, name)
+            low_ok = value >= 0 if allow_zero else value > 0
+            require(math.isfinite(value) and low_ok and value <= 1, name,
+                    f"must be in {'[0' if allow_zero else '(0'}, 1], got {value}")
+
+        positive("cluster_distance")
+        require(isinstance(self.min_points_per_cluster, int) and self.min_points_per_cluster >= 3,
+                "min_points_per_cluster", f"must be an integer >= 3, got {self.min_points_per_cluster}")
+        positive("max_detect_distance")
+        unit_interval("leg_probability_threshold", allow_zero=True)
+        positive("max_leg_pair_distance")
+        unit_interval("lone_leg_confidence_scale", allow_zero=False)
+        require(isinstance(self.publish_lone_legs, bool), "publish_lone_legs",
+                f"must be a bool, got {self.publish_lone_legs!r}")
+        positive("position_std_floor")
+        require(math.isfinite(self.lone_leg_position_std) and self.lone_leg_position_std >= 0,
+                "lone_leg_position_std", f"must be a finite number >= 0, got {self.lone_leg_position_std}")
+        require(isinstance(self.model_path, str), "model_path",
+                f"must be a string (file path), got {self.model_path!r}")
+        require(isinstance(self.inference_threads, int) and 1 <= self.inference_threads <= 16,
+                "inference_threads", f"must be an integer in [1, 16], got {self.inference_threads}")

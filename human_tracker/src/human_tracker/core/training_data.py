@@ -1,0 +1,253 @@
+"""Leg-classifier data: the real labelled scans of ../shared/data/leg_tracker_training, the held-out
+split, and synthetic scans (circles and walls) for tests and benchmarks.
+
+Bag files are read with Debian's ``rosbag`` Python package, imported inside :func:`read_bag_scans`
+only: it pulls in rospy, which the rest of the core never needs. Labelling follows the data set's
+README: in ``positive_*_extracted.bag`` the i-th ``/leg_cluster_positions`` PoseArray lists the leg
+clusters of the i-th ``/training_scan``; a cluster (Euclidean gap clustering, >= 3 points) whose
+centroid lies within ``match_tolerance`` of a label is a positive. Unmatched clusters of the positive
+bags are left out (the labels only promise which clusters are legs, not that all legs are labelled).
+Every cluster of ``negative_2.bag`` (an empty room) is a negative.
+"""
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterable, Iterator, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from human_tracker.core.leg_detector import Scan
+from human_tracker.core.leg_features import FEATURE_NAMES, compute_features
+from human_tracker.core.scan_clustering import cluster_scan
+
+#: Positive bags and their topics (scan, labels), negative bag and its scan topics.
+POSITIVE_BAGS: Tuple[str, ...] = tuple(f"positive_{i}_extracted.bag" for i in (1, 2, 3, 4, 6))
+POSITIVE_SCAN_TOPIC = "/training_scan"
+POSITIVE_LABEL_TOPIC = "/leg_cluster_positions"
+NEGATIVE_BAG = "negative_2.bag"
+NEGATIVE_SCAN_TOPICS: Tuple[str, ...] = ("/left_scan", "/rear_scan", "/right_scan")
+
+
+def shared_dir() -> Path:
+    """The shared data directory: ``$SOCIAL_NAV_SHARED`` or ``<repo root>/../shared``."""
+    env = os.environ.get("SOCIAL_NAV_SHARED")
+    if env:
+        return Path(env)
+    return Path(__file__).resolve().parents[4].parent / "shared"
+
+
+def leg_training_dir() -> Path:
+    """``<shared>/data/leg_tracker_training`` (may not exist)."""
+    return shared_dir() / "data" / "leg_tracker_training"
+
+
+def training_data_available(directory: Optional[Path] = None) -> bool:
+    """True when every bag of the labelled data set is present in ``directory``."""
+    directory = leg_training_dir() if directory is None else Path(directory)
+    return all((directory / name).is_file() for name in POSITIVE_BAGS + (NEGATIVE_BAG,))
+
+
+@dataclass(frozen=True)
+class LabelledScan:
+    """One scan of the data set.
+
+    Attributes
+    ----------
+    scan : Scan
+        The scan, laser frame.
+    labels : np.ndarray or None, shape (L, 2)
+        Leg positions in metres, laser frame; None for a scan of the negative (empty-room) bag.
+    sequence : str
+        ``"<bag file>:<topic>"``, the recording the scan belongs to.
+    index : int
+        Position of the scan in its sequence (0-based).
+    sequence_length : int
+        Number of scans in the sequence.
+    """
+
+    scan: Scan
+    labels: Optional[np.ndarray]
+    sequence: str
+    index: int
+    sequence_length: int
+
+
+def read_bag_scans(path: Path, topics: Sequence[str]) -> dict:
+    """Messages of ``topics`` in ``path``, in bag order, as ``{topic: [message, ...]}``."""
+    import rosbag  # noqa: PLC0415 - only here: it imports rospy
+
+    out = {topic: [] for topic in topics}
+    with rosbag.Bag(str(path)) as bag:
+        for topic, msg, _ in bag.read_messages(topics=list(topics)):
+            out[topic].append(msg)
+    return out
+
+
+def scan_from_message(msg) -> Scan:
+    """:class:`Scan` from a ``sensor_msgs/LaserScan`` (or any object with its fields)."""
+    return Scan(np.asarray(msg.ranges, dtype=float), msg.angle_min, msg.angle_max,
+                msg.angle_increment, msg.range_min, msg.range_max)
+
+
+def iter_labelled_scans(directory: Optional[Path] = None, positives: bool = True,
+                        negatives: bool = True) -> Iterator[LabelledScan]:
+    """Every scan of the data set with its labels.
+
+    Parameters
+    ----------
+    directory : Path, optional
+        Data set directory; default :func:`leg_training_dir`.
+    positives, negatives : bool
+        Which bags to read.
+    """
+    directory = leg_training_dir() if directory is None else Path(directory)
+    if positives:
+        for name in POSITIVE_BAGS:
+            msgs = read_bag_scans(directory / name, (POSITIVE_SCAN_TOPIC, POSITIVE_LABEL_TOPIC))
+            scans, labels = msgs[POSITIVE_SCAN_TOPIC], msgs[POSITIVE_LABEL_TOPIC]
+            n = min(len(scans), len(labels))
+            for i in range(n):
+                xy = np.array([[p.position.x, p.position.y] for p in labels[i].poses]).reshape(-1, 2)
+                yield LabelledScan(scan_from_message(scans[i]), xy, f"{name}:{POSITIVE_SCAN_TOPIC}", i, n)
+    if negatives:
+        msgs = read_bag_scans(directory / NEGATIVE_BAG, NEGATIVE_SCAN_TOPICS)
+        for topic in NEGATIVE_SCAN_TOPICS:
+            n = len(msgs[topic])
+            for i, msg in enumerate(msgs[topic]):
+                yield LabelledScan(scan_from_message(msg), None, f"{NEGATIVE_BAG}:{topic}", i, n)
+
+
+@dataclass
+class ClusterDataset:
+    """Features and labels of labelled clusters.
+
+    Attributes
+    ----------
+    features : np.ndarray, shape (n, len(FEATURE_NAMES))
+    labels : np.ndarray, shape (n,), int (1 = leg, 0 = not a leg)
+    sequences : np.ndarray, shape (n,), str
+        Recording of each cluster (see :class:`LabelledScan`).
+    held_out : np.ndarray, shape (n,), bool
+        True for clusters of the held-out block (the last scans of each recording).
+    """
+
+    features: np.ndarray
+    labels: np.ndarray
+    sequences: np.ndarray
+    held_out: np.ndarray
+
+    @property
+    def train(self) -> Tuple[np.ndarray, np.ndarray]:
+        """(features, labels) of the training split."""
+        return self.features[~self.held_out], self.labels[~self.held_out]
+
+    @property
+    def test(self) -> Tuple[np.ndarray, np.ndarray]:
+        """(features, labels) of the held-out split."""
+        return self.features[self.held_out], self.labels[self.held_out]
+
+
+def is_held_out(index: int, sequence_length: int, test_fraction: float) -> bool:
+    """Whether scan ``index`` of a recording is in its held-out final block of ``test_fraction``."""
+    return index >= math.ceil((1.0 - test_fraction) * sequence_length)
+
+
+def label_clusters(item: LabelledScan, gap: float = 0.13, min_points: int = 3,
+                   match_tolerance: float = 0.05) -> Tuple[np.ndarray, np.ndarray]:
+    """Features and labels of the usable clusters of one labelled scan.
+
+    Returns
+    -------
+    features : np.ndarray, shape (k, len(FEATURE_NAMES))
+    labels : np.ndarray, shape (k,), int
+        Negative-bag scans: all clusters, label 0. Positive-bag scans: only the clusters whose
+        centroid is within ``match_tolerance`` (m) of a label, label 1.
+    """
+    s = item.scan
+    clusters = cluster_scan(s.ranges, s.angle_min, s.angle_increment, s.range_min, s.range_max,
+                            gap=gap, min_points=min_points)
+    features = compute_features(clusters)
+    if item.labels is None:
+        return features, np.zeros(features.shape[0], dtype=int)
+    if item.labels.shape[0] == 0 or clusters.n_clusters == 0:
+        return np.zeros((0, len(FEATURE_NAMES))), np.zeros(0, dtype=int)
+    d = np.linalg.norm(clusters.centroids()[:, None, :] - item.labels[None, :, :], axis=2)
+    matched = d.min(axis=1) <= match_tolerance
+    return features[matched], np.ones(int(matched.sum()), dtype=int)
+
+
+def build_dataset(items: Iterable[LabelledScan], test_fraction: float = 0.2, gap: float = 0.13,
+                  min_points: int = 3, match_tolerance: float = 0.05) -> ClusterDataset:
+    """Label the clusters of ``items`` and mark the held-out block of every recording.
+
+    The split is by scan-index blocks, not by random clusters: consecutive scans of a recording are
+    nearly identical, so a random split would leak them between train and test.
+    """
+    feats: List[np.ndarray] = []
+    labels: List[np.ndarray] = []
+    seqs: List[str] = []
+    held: List[bool] = []
+    for item in items:
+        f, y = label_clusters(item, gap=gap, min_points=min_points, match_tolerance=match_tolerance)
+        feats.append(f)
+        labels.append(y)
+        seqs.extend([item.sequence] * y.size)
+        held.extend([is_held_out(item.index, item.sequence_length, test_fraction)] * y.size)
+    if not feats:
+        return ClusterDataset(np.zeros((0, len(FEATURE_NAMES))), np.zeros(0, dtype=int),
+                              np.zeros(0, dtype=str), np.zeros(0, dtype=bool))
+    return ClusterDataset(np.vstack(feats), np.concatenate(labels), np.array(seqs),
+                          np.array(held, dtype=bool))
+
+
+def render_synthetic_scan(circles: Sequence[Tuple[float, float, float]] = (),
+                          segments: Sequence[Tuple[float, float, float, float]] = (),
+                          n_beams: int = 768, angle_min: float = -2.356194490,
+                          angle_increment: float = 0.006135923, range_min: float = 0.03,
+                          range_max: float = 11.0, noise_std: float = 0.0,
+                          rng: Optional[np.random.Generator] = None) -> Scan:
+    """Ray-cast a scan of circles (legs, posts) and line segments (walls) around the laser.
+
+    Parameters
+    ----------
+    circles : sequence of (cx, cy, radius)
+        Metres, laser frame.
+    segments : sequence of (x0, y0, x1, y1)
+        Metres, laser frame.
+    n_beams, angle_min, angle_increment : int, float, float
+        Beam layout (radians); the defaults are the data set's 768-beam, 270-degree laser.
+    range_min, range_max : float
+        Metres; beams without a hit get ``inf``.
+    noise_std : float
+        Standard deviation of Gaussian range noise (m), needs ``rng``.
+    rng : numpy Generator, optional
+    """
+    ang = angle_min + angle_increment * np.arange(n_beams)
+    d = np.column_stack((np.cos(ang), np.sin(ang)))
+    best = np.full(n_beams, np.inf)
+    for cx, cy, r in circles:
+        b = d @ np.array([cx, cy])
+        disc = b ** 2 - (cx ** 2 + cy ** 2 - r ** 2)
+        with np.errstate(invalid="ignore"):
+            t = b - np.sqrt(disc)
+        hit = (disc >= 0) & (t > 0)
+        best = np.where(hit, np.minimum(best, t), best)
+    for x0, y0, x1, y1 in segments:
+        e = np.array([x1 - x0, y1 - y0])
+        # Solve t d = p0 + u e for (t, u): Cramer's rule on the 2x2 system [d, -e].
+        den = d[:, 0] * (-e[1]) - d[:, 1] * (-e[0])
+        ok = np.abs(den) > 1e-12
+        safe = np.where(ok, den, 1.0)
+        t = (x0 * (-e[1]) - y0 * (-e[0])) / safe
+        u = (d[:, 0] * y0 - d[:, 1] * x0) / safe
+        hit = ok & (t > 0) & (u >= 0) & (u <= 1)
+        best = np.where(hit, np.minimum(best, t), best)
+    if noise_std > 0:
+        rng = np.random.default_rng(0) if rng is None else rng
+        best = best + rng.normal(0.0, noise_std, n_beams)
+    best = np.where(best <= range_max, best, np.inf)
+    return Scan(best, angle_min, angle_min + angle_increment * (n_beams - 1), angle_increment,
+                range_min, range_max)
