@@ -56,7 +56,8 @@ $(STAMPS)/venv: requirements.txt | setup-apt
 	@mkdir -p $(STAMPS)
 	@[ -x $(PY) ] || /usr/bin/python3 -m venv --system-site-packages $(VENV)
 	@echo "setup: pip install -r requirements.txt into .venv"
-	@$(PY) -m pip install -q --disable-pip-version-check -r requirements.txt
+	@{ $(PY) -m pip install -q --disable-pip-version-check -r requirements.txt 2>&1; echo $$? > $(STAMPS)/pip.rc; } \
+	  | grep -v '^WARNING: Location' || true; exit $$(cat $(STAMPS)/pip.rc)
 	@touch $(VENV)/CATKIN_IGNORE $@
 
 setup: setup-apt $(STAMPS)/venv

@@ -8,6 +8,7 @@ import unittest
 import rospy
 import rostest
 from human_tracker.msg import People, Person
+from map_msgs.msg import OccupancyGridUpdate
 from nav_msgs.msg import OccupancyGrid
 
 AMPLITUDE, CUTOFF, SIGMA_STATIC = 252.0, 10.0, 0.5
@@ -27,7 +28,9 @@ def occupancy_of(cost):
 class CostmapNodeTest(unittest.TestCase):
     def setUp(self):
         self.grid = None
+        self.updates = 0
         rospy.Subscriber("/costmap/costmap", OccupancyGrid, self._on_grid)
+        rospy.Subscriber("/costmap/costmap_updates", OccupancyGridUpdate, self._on_update)
         self.people_pub = rospy.Publisher("/people", People, queue_size=1)
         self.map_pub = rospy.Publisher("/map", OccupancyGrid, queue_size=1, latch=True)
         m = OccupancyGrid()
@@ -44,7 +47,18 @@ class CostmapNodeTest(unittest.TestCase):
         self.map_pub.publish(m)
 
     def _on_grid(self, msg):
+        msg.data = list(msg.data)
         self.grid = msg
+
+    def _on_update(self, u):
+        """Patch the full grid with an incremental update, as rviz does."""
+        if self.grid is None:
+            return
+        w = self.grid.info.width
+        for row in range(u.height):
+            start = (u.y + row) * w + u.x
+            self.grid.data[start:start + u.width] = u.data[row * u.width:(row + 1) * u.width]
+        self.updates += 1
 
     def value_at(self, x, y):
         g = self.grid
@@ -94,6 +108,7 @@ class CostmapNodeTest(unittest.TestCase):
         self.assertEqual(front, occupancy_of(expected_front))
         self.assertEqual(rear, occupancy_of(expected_rear))
         self.assertGreater(front, rear)
+        self.assertGreater(self.updates, 0, "no incremental ~costmap_updates were received")
 
         # An empty People clears the layer.
         self.assertTrue(self.wait_for(lambda: self.value_at(1.025, 2.025) == 0 and self.value_at(5.025, 2.025) == 0,
