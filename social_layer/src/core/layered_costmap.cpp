@@ -64,6 +64,12 @@ void LayeredCostmap::updateMap(double robot_x, double robot_y, double robot_yaw)
     }
   }
 
+  if (full_repaint_)
+  {
+    min_x = min_y = -std::numeric_limits<double>::max();
+    max_x = max_y = std::numeric_limits<double>::max();
+    full_repaint_ = false;
+  }
   Bounds box;
   box.min_x = min_x;
   box.min_y = min_y;
@@ -78,6 +84,14 @@ void LayeredCostmap::updateMap(double robot_x, double robot_y, double robot_yaw)
     if (layer->enabled())
       layer->updateCosts(costmap_, last_window_.min_i, last_window_.min_j, last_window_.max_i, last_window_.max_j);
   }
+}
+
+void LayeredCostmap::reset()
+{
+  for (auto& layer : layers_)
+    layer->reset();
+  costmap_.resetMap();
+  full_repaint_ = true;
 }
 
 bool LayeredCostmap::isCurrent() const

@@ -75,6 +75,12 @@ void StaticLayer::setCostmapToMapTransform(double x, double y, double yaw)
   tf_yaw_ = yaw;
 }
 
+void StaticLayer::reset()
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  has_updated_data_ = has_map_;
+}
+
 void StaticLayer::matchSize(const Costmap& master)
 {
   std::lock_guard<std::mutex> lock(mutex_);

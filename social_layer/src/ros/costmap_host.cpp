@@ -245,6 +245,17 @@ bool CostmapHost::getRobotPose(geometry_msgs::PoseStamped& pose) const
 
 bool CostmapHost::updateOnce()
 {
+  const double t_now = ros::Time::now().toSec();
+  if (last_update_time_ > 0.0 && t_now < last_update_time_ - 1.0)
+  {
+    // A bag loop or a restarted simulator: transforms and observations from the "future" are invalid.
+    ROS_WARN("%s: time jumped backwards by %.1f s; clearing TF and resetting all layers", name_.c_str(),
+             last_update_time_ - t_now);
+    tf_.clear();
+    std::lock_guard<std::mutex> lock(mutex_);
+    layered_->reset();
+    last_update_time_ = 0.0;
+  }
   geometry_msgs::PoseStamped pose;
   if (!getRobotPose(pose))
     return false;

@@ -81,6 +81,31 @@ TEST(LayeredCostmap, LayersRunInOrderAndMayOnlyGrowTheBox)
   EXPECT_EQ(lcm.boundsViolations(), 1u);
 }
 
+TEST(LayeredCostmap, ResetForgetsObstaclesKeepsTheStaticMap)
+{
+  OccupancyMap map;
+  map.width = map.height = 40;
+  map.resolution = 0.05;
+  map.data.assign(40 * 40, 0);
+  map.data[20 * 40 + 5] = 100;  // world (0.275, 1.025)
+  auto stat = std::make_shared<StaticLayer>(StaticLayerParams());
+  stat->setMap(map);
+  ObstacleLayerParams op;
+  op.footprint_clearing_enabled = false;
+  auto obstacles = std::make_shared<ObstacleLayer>(op);
+  LayeredCostmap lcm(false, false);
+  lcm.resizeMap(40, 40, 0.05, 0.0, 0.0);
+  lcm.addLayer(stat);
+  lcm.addLayer(obstacles);
+  obstacles->addObservation(scanToObservation({ 0.51f }, 0.0, 0.1, 0.05, 10.0, false, 1.01, 1.01, 0, 2.5, 3.0), 1.0);
+  lcm.updateMap(1.0, 1.0, 0.0);
+  EXPECT_EQ(costAt(lcm.costmap(), 1.52, 1.01), costs::LETHAL_OBSTACLE);
+  lcm.reset();  // e.g. the clock jumped backwards
+  lcm.updateMap(1.0, 1.0, 0.0);
+  EXPECT_EQ(costAt(lcm.costmap(), 1.52, 1.01), costs::FREE_SPACE) << "observation forgotten";
+  EXPECT_EQ(costAt(lcm.costmap(), 0.275, 1.025), costs::LETHAL_OBSTACLE) << "static map repainted";
+}
+
 TEST(LayeredCostmap, RollingWindowCentresOnTheRobot)
 {
   LayeredCostmap lcm(true, false);

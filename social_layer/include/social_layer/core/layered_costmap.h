@@ -34,6 +34,8 @@ public:
 
   //! One update cycle at the robot pose (costmap frame, m, rad).
   void updateMap(double robot_x, double robot_y, double robot_yaw);
+  //! Reset every layer and the master; the next updateMap repaints the whole grid.
+  void reset();
 
   Costmap& costmap() { return costmap_; }
   const Costmap& costmap() const { return costmap_; }
@@ -56,6 +58,7 @@ private:
   Footprint footprint_;
   CellWindow last_window_;
   unsigned bounds_violations_ = 0;
+  bool full_repaint_ = false;
 };
 
 }  // namespace core

@@ -56,6 +56,8 @@ public:
                     double* max_x, double* max_y) override;
   void updateCosts(Costmap& master, int min_i, int min_j, int max_i, int max_j) override;
   void matchSize(const Costmap& master) override;
+  //! Keeps the map (it is static) and repaints it on the next cycle.
+  void reset() override;
 
 private:
   mutable std::mutex mutex_;
