@@ -1,0 +1,407 @@
+"""Asynchronous multi-target tracker fusing LiDAR leg detections and camera person detections.
+
+Each :class:`~human_tracker.core.types.DetectionBatch` (already in the fixed frame) is applied at its
+own stamp: every track is predicted to that stamp with the constant-velocity model, the batch is
+associated (Mahalanobis gate + Hungarian) and the matched tracks are updated with that sensor's
+measurement noise. Time never runs backwards inside the filter:
+
+* batches go through a short reorder buffer (``reorder_window`` seconds of stamp time behind the
+  newest stamp seen) and are applied in stamp order, so a camera frame that arrives after a newer
+  scan (MoveNet latency) is still used;
+* a batch older than the last applied stamp all the same is rejected (``out_of_order``, counted in
+  :attr:`Tracker.stats`), never used to predict backwards;
+* a batch more than ``clock_jump_back`` older than the newest time is a clock jump (bag loop, sim
+  restart): all tracks and queued batches are dropped and tracking restarts (``clock_jump_reset``).
+
+A camera batch comes with the :class:`CameraView` of the camera at its stamp; tracks that the LiDAR
+alone has seen, standing inside that view, count a camera miss when the camera does not report
+them, and are rejected as false positives after ``camera_miss_limit`` of them in a row (see
+:mod:`human_tracker.core.track`).
+"""
+from __future__ import annotations
+
+import heapq
+import itertools
+import math
+from collections import Counter
+from dataclasses import dataclass
+from typing import List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from human_tracker.core.association import associate, gate_threshold, mahalanobis_squared
+from human_tracker.core.motion_model import (DIM_Z, predict_many, process_noise,
+                                             transition_matrix, update_many)
+from human_tracker.core.track import REJECTED_CAMERA_FALSE_POSITIVE, Track, TrackState, position_std
+from human_tracker.core.tracker_params import TrackerParams
+from human_tracker.core.types import SOURCE_CAMERA, SOURCE_LIDAR, DetectionBatch
+
+#: Track storage rows allocated up front (doubled when full).
+_INITIAL_CAPACITY = 32
+
+#: :attr:`UpdateResult.status` values.
+APPLIED = "applied"
+REJECTED_OUT_OF_ORDER = "out_of_order"
+REJECTED_INVALID_STAMP = "invalid_stamp"
+REJECTED_UNKNOWN_SOURCE = "unknown_source"
+RESET_CLOCK_JUMP = "clock_jump_reset"
+
+
+@dataclass(frozen=True)
+class CameraView:
+    """Where the camera can see a person at one instant, in the tracker's fixed frame.
+
+    Attributes
+    ----------
+    origin : tuple of float
+        Camera position (x, y), m.
+    yaw : float
+        Direction of the optical axis projected on the ground plane, rad.
+    half_fov : float
+        Half of the usable horizontal field of view (edge margin already removed), rad.
+    min_range, max_range : float
+        Horizontal distance band in which the camera is expected to see a person, m.
+    """
+
+    origin: Tuple[float, float]
+    yaw: float
+    half_fov: float
+    min_range: float
+    max_range: float
+
+    @classmethod
+    def from_optical_frame(cls, rotation: np.ndarray, translation: np.ndarray,
+                           params: TrackerParams) -> "CameraView":
+        """View of a camera whose optical frame (z forward, x right) has the given pose.
+
+        Parameters
+        ----------
+        rotation : np.ndarray, shape (3, 3)
+            Rotation optical frame -> fixed frame.
+        translation : np.ndarray, shape (3,)
+            Optical frame origin in the fixed frame, m.
+        params : TrackerParams
+            Supplies FoV, margin and range band.
+        """
+        axis = np.asarray(rotation, dtype=float)[:, 2]          # optical z in the fixed frame
+        return cls(origin=(float(translation[0]), float(translation[1])),
+                   yaw=math.atan2(axis[1], axis[0]),
+                   half_fov=math.radians(params.camera_hfov_deg / 2.0 - params.camera_fov_margin_deg),
+                   min_range=params.camera_min_range, max_range=params.camera_max_range)
+
+    def contains(self, xy: np.ndarray) -> np.ndarray:
+        """Which of the positions ``xy`` (N, 2; m, fixed frame) lie inside the view (bool, N)."""
+        d = np.asarray(xy, dtype=float).reshape(-1, 2) - np.asarray(self.origin)
+        rng = np.hypot(d[:, 0], d[:, 1])
+        bearing = np.arctan2(d[:, 1], d[:, 0]) - self.yaw
+        bearing = (bearing + np.pi) % (2.0 * np.pi) - np.pi
+        return (rng >= self.min_range) & (rng <= self.max_range) & (np.abs(bearing) <= self.half_fov)
+
+
+@dataclass(frozen=True)
+class UpdateResult:
+    """What became of one batch.
+
+    Attributes
+    ----------
+    stamp : float
+        Batch stamp, s.
+    source : int
+        Batch source.
+    status : str
+        ``applied``, ``clock_jump_reset`` (applied after a reset), ``out_of_order``,
+        ``invalid_stamp`` or ``unknown_source`` (the last three: not used at all).
+    matched : int
+        Detections that updated a track.
+    created : tuple of int
+        Ids of the tracks started from this batch.
+    deleted : tuple of (int, str)
+        Ids of the tracks deleted while applying it, with the reason.
+    rejected : tuple of int
+        Ids of the tracks this (camera) batch rejected as LiDAR false positives.
+    ignored_detections : int
+        Detections with non-finite values, skipped.
+    """
+
+    stamp: float
+    source: int
+    status: str
+    matched: int = 0
+    created: Tuple[int, ...] = ()
+    deleted: Tuple[Tuple[int, str], ...] = ()
+    rejected: Tuple[int, ...] = ()
+    ignored_detections: int = 0
+
+    @property
+    def applied(self) -> bool:
+        """The batch was used by the filter."""
+        return self.status in (APPLIED, RESET_CLOCK_JUMP)
+
+
+class Tracker:
+    """Multi-person tracker (see the module docstring).
+
+    Parameters
+    ----------
+    params : TrackerParams
+        Validated parameters.
+    """
+
+    def __init__(self, params: TrackerParams = TrackerParams()) -> None:
+        params.validate()
+        self.params = params
+        self.tracks: List[Track] = []
+        # States of all tracks, row i = self.tracks[i]; each track's KalmanFilter holds views
+        # into these rows, so vectorised in-place predict/update are the filters' own state.
+        self._X = np.zeros((_INITIAL_CAPACITY, 4))
+        self._P = np.zeros((_INITIAL_CAPACITY, 4, 4))
+        self.time: Optional[float] = None           # stamp of the last applied batch, s
+        self.stats: Counter = Counter()
+        self._gate = gate_threshold(params.gate_probability)
+        self._R = {SOURCE_LIDAR: np.eye(DIM_Z) * params.r_lidar_std ** 2,
+                   SOURCE_CAMERA: np.eye(DIM_Z) * params.r_camera_std ** 2}
+        self._next_id = 1
+        self._queue: list = []                       # heap of (stamp, seq, batch, view)
+        self._seq = itertools.count()
+        self._newest: Optional[float] = None         # newest stamp submitted, s
+
+    # --- public API --------------------------------------------------------------------------
+    def submit(self, batch: DetectionBatch, camera_view: Optional[CameraView] = None
+               ) -> List[UpdateResult]:
+        """Queue ``batch`` and apply every queued batch older than the reorder window.
+
+        Parameters
+        ----------
+        batch : DetectionBatch
+            Detections already in the fixed frame.
+        camera_view : CameraView, optional
+            For camera batches: the camera's view at ``batch.stamp`` (enables the false-positive
+            correction for this frame).
+
+        Returns
+        -------
+        list of UpdateResult
+            One per batch applied or rejected during this call (possibly none, possibly older
+            batches released by this one).
+        """
+        stamp = float(batch.stamp)
+        if not math.isfinite(stamp):
+            return [self._reject(batch, REJECTED_INVALID_STAMP)]
+        if self._newest is not None and stamp < self._newest - self.params.clock_jump_back:
+            # Queued batches belong to the old time line: drop them with the tracks.
+            self.reset("clock_jump")
+            self._newest = stamp
+            return [self._apply(batch, camera_view, RESET_CLOCK_JUMP)]
+        self._newest = stamp if self._newest is None else max(self._newest, stamp)
+        if self.params.reorder_window <= 0.0:
+            return [self.update(batch, camera_view)]
+        heapq.heappush(self._queue, (stamp, next(self._seq), batch, camera_view))
+        return self.flush(self._newest - self.params.reorder_window)
+
+    def flush(self, until: Optional[float] = None) -> List[UpdateResult]:
+        """Apply queued batches with stamp <= ``until`` (s; None: all) in stamp order."""
+        results = []
+        while self._queue and (until is None or self._queue[0][0] <= until):
+            _, _, batch, view = heapq.heappop(self._queue)
+            results.append(self.update(batch, view))
+        return results
+
+    def update(self, batch: DetectionBatch, camera_view: Optional[CameraView] = None
+               ) -> UpdateResult:
+        """Apply ``batch`` now, bypassing the reorder buffer (batches must come in stamp order).
+
+        See :meth:`submit` for the parameters.
+        """
+        stamp = float(batch.stamp)
+        if not math.isfinite(stamp):
+            return self._reject(batch, REJECTED_INVALID_STAMP)
+        if batch.source not in self._R:
+            return self._reject(batch, REJECTED_UNKNOWN_SOURCE)
+        status = APPLIED
+        if self.time is not None and stamp < self.time - self.params.clock_jump_back:
+            self.reset("clock_jump")
+            status = RESET_CLOCK_JUMP
+        elif self.time is not None and stamp < self.time:
+            return self._reject(batch, REJECTED_OUT_OF_ORDER)
+        return self._apply(batch, camera_view, status)
+
+    def confirmed(self, stamp: Optional[float] = None) -> List[TrackState]:
+        """Confirmed tracks, predicted to ``stamp`` (s) when it is later than :attr:`time`.
+
+        Prediction here does not change the tracker; tracks that would be deleted at ``stamp``
+        (too old, too uncertain) are left out.
+        """
+        rows = [i for i, t in enumerate(self.tracks) if t.confirmed]
+        tracks = [self.tracks[i] for i in rows]
+        if self.time is None or not tracks:
+            return []
+        if stamp is None or stamp <= self.time:
+            return [t.snapshot(self.time) for t in tracks]
+        F, Q = self._model(stamp - self.time)
+        X, P = predict_many(self._X[rows], self._P[rows], F, Q)
+        return [t.snapshot(stamp, X[i], P[i]) for i, t in enumerate(tracks)
+                if stamp - t.last_hit <= self.params.max_age
+                and position_std(P[i]) <= self.params.max_position_std]
+
+    def all_tracks(self) -> List[TrackState]:
+        """Every live track (tentative ones included) at :attr:`time`."""
+        return [t.snapshot(self.time) for t in self.tracks]
+
+    def reset(self, reason: str) -> None:
+        """Drop every track and queued batch (ids keep counting up, so none is ever reused)."""
+        self.stats[f"reset_{reason}"] += 1
+        self.tracks = []           # storage rows are simply reused
+        self._queue = []
+        self.time = None
+        self._newest = None
+
+    # --- internals ---------------------------------------------------------------------------
+    def _reject(self, batch: DetectionBatch, status: str) -> UpdateResult:
+        self.stats[f"rejected_{status}"] += 1
+        return UpdateResult(stamp=float(batch.stamp), source=int(batch.source), status=status)
+
+    def _model(self, dt: float) -> Tuple[np.ndarray, np.ndarray]:
+        return transition_matrix(dt), process_noise(dt, self.params.sigma_a)
+
+    def _valid_detections(self, batch: DetectionBatch) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Finite detections of the batch: positions (M, 2), covariances (M, 2, 2), confidences."""
+        dets = batch.detections
+        if not dets:
+            return np.zeros((0, 2)), np.zeros((0, 2, 2)), np.zeros(0)
+        xy = np.array([d.position[:DIM_Z] for d in dets])
+        conf = np.array([d.confidence for d in dets], dtype=float)
+        valid = np.isfinite(xy).all(axis=1) & np.isfinite(conf)
+        if not valid.all():
+            self.stats["invalid_detections"] += int((~valid).sum())
+            dets = [d for d, ok in zip(dets, valid) if ok]
+            xy, conf = xy[valid], conf[valid]
+        R = np.broadcast_to(self._R[batch.source], (len(xy), DIM_Z, DIM_Z))
+        if self.params.use_detection_covariance:
+            R = R.copy()
+            for k, d in enumerate(dets):
+                if _is_covariance(d.covariance):
+                    R[k] = d.covariance
+                else:
+                    self.stats["invalid_detection_covariance"] += 1
+        return xy, R, conf
+
+    def _apply(self, batch: DetectionBatch, view: Optional[CameraView], status: str) -> UpdateResult:
+        stamp = float(batch.stamp)
+        source = int(batch.source)
+        z, R, conf = self._valid_detections(batch)
+        ignored = len(batch.detections) - len(z)
+        deleted: List[Tuple[int, str]] = []
+        matched = 0
+        rejected: List[int] = []
+        unmatched_dets = list(range(len(z)))
+        if self.tracks:
+            X, P = self._predict(stamp)
+            # Expired tracks go before association: an old track must not absorb a new person.
+            X, P = self._delete_dead(stamp, X, P, deleted)
+        if self.tracks:
+            R_gate = R if self.params.use_detection_covariance else self._R[source]
+            d2 = mahalanobis_squared(X[:, :DIM_Z], P[:, :DIM_Z, :DIM_Z], z, R_gate)
+            assoc = associate(d2, self._gate)
+            unmatched_dets = assoc.unmatched_detections
+            if assoc.matches:
+                self._update(X, P, z, R, assoc.matches)
+                for ti, di in assoc.matches:
+                    track = self.tracks[ti]
+                    track.record_hit(stamp, source, conf[di])
+                    track.update_motion_state()     # prediction leaves velocity unchanged
+                matched = len(assoc.matches)
+            rejected = self._record_misses(assoc.unmatched_tracks, X, source, view)
+
+        created = []
+        for di in unmatched_dets:
+            track = Track(self._next_id, z[di], R[di], stamp, source, conf[di], self.params)
+            self._next_id += 1
+            self._append(track)
+            created.append(track.track_id)
+        self.stats["tracks_created"] += len(created)
+        self.time = stamp
+        self.stats["batches_applied"] += 1
+        return UpdateResult(stamp=stamp, source=source, status=status, matched=matched,
+                            created=tuple(created), deleted=tuple(deleted),
+                            rejected=tuple(rejected), ignored_detections=ignored)
+
+    def _append(self, track: Track) -> None:
+        n = len(self.tracks)
+        if n == len(self._X):                       # full: double the storage, rebind all views
+            X, P = np.zeros((2 * n, 4)), np.zeros((2 * n, 4, 4))
+            X[:n], P[:n] = self._X[:n], self._P[:n]
+            self._X, self._P = X, P
+            for i, t in enumerate(self.tracks):
+                t.use_storage(X[i], P[i])
+        track.use_storage(self._X[n], self._P[n])
+        self.tracks.append(track)
+
+    def _predict(self, stamp: float) -> Tuple[np.ndarray, np.ndarray]:
+        """Predict every track to ``stamp``; returns views of the stacked states, covariances."""
+        n = len(self.tracks)
+        X, P = self._X[:n], self._P[:n]
+        F, Q = self._model(stamp - self.time)
+        if self.params.kalman_backend == "filterpy":
+            for i, t in enumerate(self.tracks):
+                t.predict(F, Q)                      # filterpy rebinds kf.x / kf.P ...
+                t.use_storage(X[i], P[i])            # ... so put them back into the rows
+        else:
+            X[:], P[:] = predict_many(X, P, F, Q)
+        return X, P
+
+    def _update(self, X: np.ndarray, P: np.ndarray, z: np.ndarray, R: np.ndarray,
+                matches: Sequence[Tuple[int, int]]) -> None:
+        ti = [m[0] for m in matches]
+        di = [m[1] for m in matches]
+        if self.params.kalman_backend == "filterpy":
+            for t, d in zip(ti, di):
+                self.tracks[t].update(z[d], R[d])
+                self.tracks[t].use_storage(X[t], P[t])
+            return
+        X[ti], P[ti] = update_many(X[ti], P[ti], z[di], R[di])
+
+    def _record_misses(self, unmatched: Sequence[int], X: np.ndarray, source: int,
+                       view: Optional[CameraView]) -> List[int]:
+        """Count misses of the unmatched tracks; returns the ids rejected as false positives."""
+        if not unmatched:
+            return []
+        if source == SOURCE_LIDAR:
+            # The scan covers the tracker's whole neighbourhood (its range is not modelled).
+            for i in unmatched:
+                self.tracks[i].record_miss()
+            return []
+        if view is None:
+            return []
+        rejected = []
+        inside = view.contains(X[list(unmatched), :DIM_Z])
+        for i, seen in zip(unmatched, inside):
+            if seen and self.tracks[i].record_camera_miss():
+                rejected.append(self.tracks[i].track_id)
+                self.stats[f"rejected_{REJECTED_CAMERA_FALSE_POSITIVE}"] += 1
+        return rejected
+
+    def _delete_dead(self, stamp: float, X: np.ndarray, P: np.ndarray,
+                     deleted: List[Tuple[int, str]]) -> Tuple[np.ndarray, np.ndarray]:
+        """Drop tracks that must die at ``stamp``; returns X, P of the survivors."""
+        stds = position_std(P)
+        keep = []
+        for i, t in enumerate(self.tracks):
+            reason = t.deletion_reason(stamp, stds[i])
+            if reason is None:
+                keep.append(i)
+            else:
+                deleted.append((t.track_id, reason))
+                self.stats[f"deleted_{reason}"] += 1
+        if len(keep) < len(self.tracks):
+            m = len(keep)
+            self._X[:m], self._P[:m] = X[keep], P[keep]      # compact; fancy index copies first
+            self.tracks = [self.tracks[i] for i in keep]
+            for i, t in enumerate(self.tracks):
+                t.kf.x, t.kf.P = self._X[i][:, None], self._P[i]
+            X, P = self._X[:m], self._P[:m]
+        return X, P
+
+def _is_covariance(C: np.ndarray) -> bool:
+    """Finite, symmetric, positive definite 2x2."""
+    return bool(np.all(np.isfinite(C)) and abs(C[0, 1] - C[1, 0]) <= 1e-9 * (1.0 + abs(C[0, 1]))
+                and C[0, 0] > 0.0 and C[0, 0] * C[1, 1] - C[0, 1] * C[1, 0] > 0.0)
