@@ -1,0 +1,184 @@
+# navigator (dwa_social): Debian's stand-in for move_base. Load into the node's private namespace:
+#   <rosparam command="load" file="$(dirname)/../config/navigator.yaml"/>
+# Every key is validated at startup; a bad or unknown key stops the node naming it (exit 1).
+
+# --- navigator --------------------------------------------------------------------------------------
+# DWA control rate; also the control period of the dynamic window V_d. Hz, [0.1, 100], default 10.
+controller_frequency: 10.0
+# Global replanning rate (also replans at once when the path becomes blocked). Hz, >= 0 (0 = only on
+# a new goal or a blocked path), default 1.0.
+planner_frequency: 1.0
+# odom (nav_msgs/Odometry on `odom`) older than this stops the robot. s, > 0, default 0.5.
+odom_timeout: 0.5
+# scan (sensor_msgs/LaserScan on `scan`) older than this stops the robot. s, >= 0 (0 = no scan
+# watchdog), default 0.5.
+scan_timeout: 0.5
+# local costmap not updated for this long (or a layer not current) stops the robot. s, > 0, default 1.0.
+costmap_timeout: 1.0
+# Time without a valid velocity command before the goal is aborted. s, > 0, default 5.0.
+controller_patience: 5.0
+# Time without a global plan before the goal is aborted. s, > 0, default 5.0.
+planner_patience: 5.0
+# Publish ~candidate_trajectories (only when someone subscribes). bool, default true.
+publish_candidates: true
+
+# --- DWA local planner (same keys as the nav_core plugin dwa_social/DWASocialPlannerROS) -------------
+DWASocialPlannerROS:
+  # Lowest forward speed sampled; negative allows reversing. m/s, <= max_vel_x, default 0.0.
+  min_vel_x: 0.0
+  # Highest forward speed (V_s). m/s, > 0, default 0.5. Live-tunable.
+  max_vel_x: 0.5
+  # Highest turn rate, |w| <= this (V_s). rad/s, > 0, default 1.0. Live-tunable.
+  max_vel_theta: 1.0
+  # Speed-up limit for V_d. m/s^2, > 0, default 1.0.
+  acc_lim_x: 1.0
+  # Angular speed-up limit for V_d. rad/s^2, > 0, default 2.0.
+  acc_lim_theta: 2.0
+  # Braking limit for V_d and the admissibility v <= sqrt(2 dist decel_lim_x). m/s^2, > 0, default 1.0.
+  decel_lim_x: 1.0
+  # Angular braking limit for V_d and |w| <= sqrt(2 dist decel_lim_theta). rad/s^2, > 0, default 2.0.
+  decel_lim_theta: 2.0
+  # Rollout horizon. s, (0, 30], default 1.7. Live-tunable.
+  sim_time: 1.7
+  # Largest translation between simulated poses. m, > 0, default 0.025.
+  sim_granularity: 0.025
+  # Largest rotation between simulated poses. rad, > 0, default 0.1.
+  angular_sim_granularity: 0.1
+  # Samples of v across the window. count, [1, 1000], default 6. Live-tunable.
+  vx_samples: 6
+  # Samples of w across the window. count, [1, 1000], default 20. Live-tunable.
+  vth_samples: 20
+  # alpha: heading, 180 deg - angle to the carrot at the predicted pose. >= 0, default 0.5. Live-tunable.
+  heading_weight: 0.5
+  # beta: dist, clearance to the nearest lethal cell along the trajectory. >= 0, default 0.2. Live-tunable.
+  clearance_weight: 0.2
+  # gamma: forward speed. >= 0, default 1.0. Live-tunable.
+  velocity_weight: 1.0
+  # delta: social cost (highest non-lethal cost under the footprint x time, summed over the trajectory),
+  # subtracted. >= 0, default 8.0. Live-tunable.
+  social_weight: 8.0
+  # epsilon: distance of the predicted pose to the global plan, subtracted. >= 0, default 0.6. Live-tunable.
+  path_weight: 0.6
+  # Distance to the goal that counts as reached. m, > 0, default 0.15.
+  xy_goal_tolerance: 0.15
+  # Yaw error that counts as reached. rad, (0, pi], default 0.2.
+  yaw_goal_tolerance: 0.2
+  # Once within xy_goal_tolerance, only rotate in place (never drive off again). bool, default true.
+  latch_xy_goal_tolerance: true
+  # In-place rotation at the goal: w = rotate_gain * yaw error, then limited. 1/s, > 0, default 1.5.
+  rotate_gain: 1.5
+  # dist when no obstacle is nearer (Fox's "large constant"). m, > 0, default 1.0.
+  clearance_max: 1.0
+  # Heading target this far along the global plan (or the goal when nearer). m, > 0, default 1.0.
+  carrot_distance: 1.0
+  # Social term normalised by max(largest among candidates, this): keeps small costs small. cost*s,
+  # >= 0, default 150.
+  social_norm_floor: 150.0
+  # Path term normalised by max(largest among candidates, this). m, >= 0, default 0.5.
+  path_norm_floor: 0.5
+  # After a sign flip of v or w, flipping back is refused until the robot moved this far. m, > 0,
+  # default 0.05.
+  oscillation_reset_dist: 0.05
+  # ... or turned this far. rad, > 0, default 0.2.
+  oscillation_reset_angle: 0.2
+  # NO_INFORMATION cells and poses off the local costmap stop a trajectory. bool, default true.
+  unknown_is_lethal: true
+
+# --- global planner (A* over the global costmap) ---------------------------------------------------------
+global_planner:
+  # Cost of a free step (per cell length). > 0, default 50.
+  neutral_cost: 50.0
+  # Weight of the cell cost (0..252): step cost = length * (neutral_cost + cost_factor * cost) /
+  # neutral_cost. >= 0, default 0.8.
+  cost_factor: 0.8
+  # Plan through NO_INFORMATION cells. bool, default false.
+  allow_unknown: false
+
+# --- global costmap: the static map, people and inflation, in `map` ------------------------------------
+global_costmap:
+  # Frame of the costmap. default "map".
+  global_frame: map
+  # Robot frame (pose from TF). default "base_link".
+  robot_base_frame: base_link
+  # Maximum age of the robot pose. s, default 0.3.
+  transform_tolerance: 0.5
+  # Costmap update rate. Hz, default 5.
+  update_frequency: 2.0
+  # Rate of ~global_costmap/costmap for rviz. Hz, 0 = off, default 0.
+  publish_frequency: 0.5
+  # Size until the static map sets it. m; resolution m/cell; origin of cell (0, 0) in m.
+  width: 10.0
+  height: 10.0
+  resolution: 0.05
+  origin_x: 0.0
+  origin_y: 0.0
+  # The global costmap is fixed in the map frame. default false.
+  rolling_window: false
+  # Unknown map cells are NO_INFORMATION (the planner avoids them). default false.
+  track_unknown_space: true
+  # Robot footprint: circle of robot_radius (m) unless `footprint: [[x, y], ...]` is given.
+  robot_radius: 0.2
+  # Layers in update order; the social layer is here so the route keeps away from people.
+  plugins:
+    - {name: static_layer, type: "social_layer::StaticLayer"}
+    - {name: social_layer, type: "social_layer::SocialLayer"}
+    - {name: inflation_layer, type: "social_layer::InflationLayer"}
+  static_layer:
+    # nav_msgs/OccupancyGrid topic (latched). default "map".
+    map_topic: /map
+  social_layer:
+    # human_tracker/People topic. default "people".
+    people_topic: /people
+  inflation_layer:
+    # Inflate out to this distance from lethal cells. m, > 0, default 0.55.
+    inflation_radius: 0.55
+    # Exponential decay of the inflation cost. 1/m, >= 0, default 10.
+    cost_scaling_factor: 10.0
+
+# --- local costmap: a rolling window around the robot in `odom` --------------------------------------
+local_costmap:
+  # Frame of the costmap (odom: smooth, drifts slowly). default "map".
+  global_frame: odom
+  # Robot frame. default "base_link".
+  robot_base_frame: base_link
+  # Maximum age of the robot pose. s, default 0.3.
+  transform_tolerance: 0.5
+  # Costmap update rate (>= controller_frequency / 2 keeps costmap_timeout happy). Hz, default 5.
+  update_frequency: 5.0
+  # Rate of ~local_costmap/costmap for rviz. Hz, 0 = off, default 0.
+  publish_frequency: 2.0
+  # Window size (m) and resolution (m/cell); the window follows the robot.
+  width: 6.0
+  height: 6.0
+  resolution: 0.05
+  rolling_window: true
+  # Cells never seen are free (the static layer still marks walls). default false.
+  track_unknown_space: false
+  robot_radius: 0.2
+  plugins:
+    - {name: static_layer, type: "social_layer::StaticLayer"}
+    - {name: obstacle_layer, type: "social_layer::ObstacleLayer"}
+    - {name: social_layer, type: "social_layer::SocialLayer"}
+    - {name: inflation_layer, type: "social_layer::InflationLayer"}
+  static_layer:
+    map_topic: /map
+  obstacle_layer:
+    # Sensors feeding the layer (names of the sub-namespaces below).
+    observation_sources: scan
+    # Only returns nearer than this mark obstacles. m, default 2.5.
+    obstacle_range: 2.5
+    # Rays clear free space out to this range. m, default 3.0.
+    raytrace_range: 3.0
+    scan:
+      # sensor_msgs/LaserScan topic.
+      topic: /scan
+      data_type: LaserScan
+      marking: true
+      clearing: true
+  social_layer:
+    people_topic: /people
+  inflation_layer:
+    # Narrower than the global one: the DWA's clearance term already keeps distance from walls, and
+    # the social term should see personal space rather than wall halos. m, > 0, default 0.55.
+    inflation_radius: 0.35
+    cost_scaling_factor: 10.0

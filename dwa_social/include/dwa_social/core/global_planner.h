@@ -1,0 +1,62 @@
+// Global planner: A* over the global layered costmap's cost grid (8-connected). Cells >= 253 are
+// blocked (NO_INFORMATION too unless allow_unknown); every step costs its length times
+// (neutral_cost + cost_factor * cost) / neutral_cost, so the route keeps away from inflation and -
+// since the social layer is part of the global costmap - from people. Also the replanning trigger:
+// a path is blocked once any of its remaining cells became lethal or inscribed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dwa_social/core/global_path.h"
+#include "social_layer/core/grid_view.h"
+
+namespace dwa_social
+{
+namespace core
+{
+struct GlobalPlannerParams
+{
+  double neutral_cost = 50.0;  // cost of a free step, > 0
+  double cost_factor = 0.8;  // weight of the cell cost (0..252) relative to neutral_cost, >= 0
+  bool allow_unknown = false;  // plan through NO_INFORMATION cells
+  //! @throws std::invalid_argument naming the parameter.
+  void validate() const;
+};
+
+struct GlobalPlan
+{
+  bool ok = false;
+  std::string reason;  // why no path (start/goal off the map, goal blocked, unreachable)
+  Path2 path;  // world (costmap frame), m, start ... goal (cell centres, goal exact)
+  double cost = 0.0;  // accumulated A* cost (m-equivalent)
+  std::size_t expanded = 0;  // cells expanded
+};
+
+class GlobalPlanner
+{
+public:
+  explicit GlobalPlanner(const GlobalPlannerParams& params);
+  void setParams(const GlobalPlannerParams& params);
+  const GlobalPlannerParams& params() const { return params_; }
+
+  //! Plan from (sx, sy) to (gx, gy) (m, costmap frame). The start cell may be inscribed (the robot is
+  //! where it is); the goal cell must be traversable.
+  GlobalPlan makePlan(const social_layer::core::GridView& grid, double sx, double sy, double gx, double gy);
+
+  //! Is the path blocked (some vertex at or after `from` on a cell >= 253, or unknown when not
+  //! allowed)? Vertices off the grid are ignored.
+  bool isBlocked(const social_layer::core::GridView& grid, const Path2& path, std::size_t from = 0) const;
+
+private:
+  bool traversable(std::uint8_t cost) const;
+
+  GlobalPlannerParams params_;
+  std::vector<float> g_;
+  std::vector<int> parent_;
+  std::vector<unsigned> closed_stamp_;
+  unsigned stamp_ = 0;
+};
+
+}  // namespace core
+}  // namespace dwa_social

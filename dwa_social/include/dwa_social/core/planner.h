@@ -1,0 +1,96 @@
+// The Dynamic Window Approach (Fox et al. 1997) on a layered costmap: sample vx_samples x vth_samples
+// in V = V_s ∩ V_d, roll each out, reject footprint collisions (253/254) and velocities outside V_a,
+// score the rest with the critics and command the best. Goal handling: xy tolerance (optionally
+// latched), then rotate in place to the goal yaw. Every outcome is a result with a status and reason.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dwa_social/core/costmap_view.h"
+#include "dwa_social/core/global_path.h"
+#include "dwa_social/core/planner_params.h"
+#include "dwa_social/core/scorer.h"
+
+namespace dwa_social
+{
+namespace core
+{
+enum class PlanStatus
+{
+  kFollowing,  // driving the best trajectory
+  kRotatingToGoal,  // within xy tolerance, turning to the goal yaw
+  kGoalReached,  // zero command, goal reached
+  kNoAdmissibleTrajectory,  // zero command: every candidate rejected (reason says why)
+  kInvalidInput,  // zero command: NaN pose/velocity, no goal, ...
+};
+const char* toString(PlanStatus status);
+
+struct PlanResult
+{
+  PlanStatus status = PlanStatus::kInvalidInput;
+  double v = 0.0;  // m/s, command
+  double w = 0.0;  // rad/s, command
+  std::string reason;  // empty when following normally
+  int best = -1;  // index into candidates() of the chosen trajectory (-1: none)
+  bool zero() const { return v == 0.0 && w == 0.0; }
+};
+
+class Planner
+{
+public:
+  //! @throws std::invalid_argument (params.validate()).
+  explicit Planner(const PlannerParams& params);
+
+  //! Live change (dynamic_reconfigure). @throws std::invalid_argument, keeping the old parameters.
+  void setParams(const PlannerParams& params);
+  const PlannerParams& params() const { return params_; }
+  void setFootprint(const social_layer::core::Footprint& footprint) { view_.setFootprint(footprint); }
+
+  //! A new goal (local costmap frame): clears the latched xy and the oscillation memory.
+  void setGoal(const Pose2& goal);
+  //! The same goal seen in a frame that drifted (e.g. re-expressed in odom each cycle): keeps the latch
+  //! and the oscillation memory.
+  void moveGoal(const Pose2& goal);
+  //! Forget the goal (the next cycle reports kInvalidInput until setGoal).
+  void clearGoal() { has_goal_ = false; }
+  bool hasGoal() const { return has_goal_; }
+  const Pose2& goal() const { return goal_; }
+  //! The global plan in the local costmap frame (may be empty: then the heading aims at the goal).
+  void setPlan(const Path2& plan) { plan_ = plan; }
+  const Path2& plan() const { return plan_; }
+
+  //! One control cycle. `grid` must stay valid during the call only.
+  PlanResult computeVelocityCommands(const Pose2& robot, double v, double w, const social_layer::core::GridView& grid);
+
+  //! Within xy and yaw tolerance of the goal?
+  bool isGoalReached(const Pose2& robot) const;
+
+  // Last cycle's candidates and scores (visualisation, tests).
+  const std::vector<Trajectory>& candidates() const { return candidates_; }
+  std::size_t candidateCount() const { return candidate_count_; }
+  const ScoreTable& table() const { return table_; }
+  const Scorer& scorer() const { return scorer_; }
+  const CostmapView& view() const { return view_; }
+
+private:
+  void buildCritics();
+  PlanResult rotateToGoal(const Pose2& robot, double v, double w);
+  std::string summariseRejections() const;
+  double distanceToCollision(const Trajectory& traj, const FootprintStats& stats) const;
+
+  PlannerParams params_;
+  CostmapView view_;
+  Scorer scorer_;
+  Path2 plan_;
+  Pose2 goal_;
+  bool has_goal_ = false;
+  bool xy_latched_ = false;
+  std::vector<Trajectory> candidates_;
+  std::vector<FootprintStats> stats_;
+  std::size_t candidate_count_ = 0;
+  ScoreTable table_;
+};
+
+}  // namespace core
+}  // namespace dwa_social

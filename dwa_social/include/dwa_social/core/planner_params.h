@@ -1,0 +1,51 @@
+// Parameters of the DWA planner (mirrored by config/navigator.yaml and the README table).
+#pragma once
+
+#include "dwa_social/core/kinematic_limits.h"
+#include "dwa_social/core/rollout.h"
+
+namespace dwa_social
+{
+namespace core
+{
+//! Weights of G = alpha heading + beta dist + gamma velocity - delta social - epsilon path.
+struct CriticWeights
+{
+  double heading = 0.5;  // alpha, >= 0
+  double clearance = 0.2;  // beta, >= 0
+  double velocity = 1.0;  // gamma, >= 0
+  double social = 8.0;  // delta, >= 0
+  double path = 0.6;  // epsilon, >= 0 (0 disables the path-alignment term)
+};
+
+struct GoalParams
+{
+  double xy_goal_tolerance = 0.15;  // m, > 0
+  double yaw_goal_tolerance = 0.2;  // rad, (0, pi]
+  bool latch_xy_goal_tolerance = true;  // once within xy tolerance, only rotate (never drive off again)
+  double rotate_gain = 1.5;  // 1/s, in-place rotation w = gain * yaw error (then limited), > 0
+};
+
+struct PlannerParams
+{
+  KinematicLimits limits;
+  RolloutParams rollout;
+  int vx_samples = 6;  // samples of v in the window, >= 1
+  int vth_samples = 20;  // samples of w in the window, >= 1
+  double control_period = 0.1;  // s, 1 / controller_frequency: the V_d window, > 0
+  CriticWeights weights;
+  GoalParams goal;
+  double clearance_max = 1.0;  // m, "dist" when no obstacle is nearer (Fox's large constant), > 0
+  double carrot_distance = 1.0;  // m, heading target this far along the global plan, > 0
+  double social_norm_floor = 150.0;  // cost*s, social term normalised by max(largest, floor), >= 0
+  double path_norm_floor = 0.5;  // m, path term normalised by max(largest, floor), >= 0
+  double oscillation_reset_dist = 0.05;  // m, travel that re-allows a direction flip, > 0
+  double oscillation_reset_angle = 0.2;  // rad, rotation that re-allows a flip, > 0
+  bool unknown_is_lethal = true;  // NO_INFORMATION / off-map cells stop trajectories
+
+  //! @throws std::invalid_argument naming the parameter and the allowed range.
+  void validate() const;
+};
+
+}  // namespace core
+}  // namespace dwa_social

@@ -1,0 +1,82 @@
+// The navigator node, Debian's stand-in for move_base: a global and a local (rolling) layered costmap
+// (social_layer::CostmapHost), the A* global planner and the DWA core; action server `move_base`
+// (move_base_msgs/MoveBaseAction) and topic `move_base_simple/goal`; publishes cmd_vel, ~global_plan,
+// ~local_plan, ~candidate_trajectories, ~critic_scores. A watchdog stops the robot (zero cmd_vel) on
+// stale odom, scan or local costmap. Thin glue: every decision is the core's.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <actionlib/server/simple_action_server.h>
+#include <dynamic_reconfigure/server.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "dwa_social/DWASocialConfig.h"
+#include "dwa_social/core/global_planner.h"
+#include "dwa_social/core/planner.h"
+#include "dwa_social/ros/parameters.h"
+#include "social_layer/ros/costmap_host.h"
+
+namespace dwa_social
+{
+class Navigator
+{
+public:
+  //! @throws std::invalid_argument naming a bad parameter; std::runtime_error when a plugin fails.
+  Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh);
+  ~Navigator();
+
+private:
+  using ActionServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
+
+  void execute(const move_base_msgs::MoveBaseGoalConstPtr& goal);
+  void simpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
+  void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void reconfigure(dwa_social::DWASocialConfig& config, uint32_t level);
+
+  //! Why the robot must not drive now ("" when odom, scan and the local costmap are fresh).
+  std::string staleReason(const ros::Time& now) const;
+  //! Goal in the global costmap frame; false with a reason when it cannot be transformed / is invalid.
+  bool toGlobalFrame(const geometry_msgs::PoseStamped& in, geometry_msgs::PoseStamped& out, std::string& reason);
+  //! Plan on the global costmap from the robot to goal_global_; publishes ~global_plan.
+  bool planGlobal(std::string& reason);
+  bool globalPlanBlocked();
+  //! One DWA cycle on the local costmap; publishes cmd_vel and the tuning topics.
+  core::PlanResult controlOnce(bool first_cycle);
+  void publishZero();
+  void publishCommand(double v, double w);
+  move_base_msgs::MoveBaseResult emptyResult() const { return move_base_msgs::MoveBaseResult(); }
+
+  ros::NodeHandle nh_, pnh_;
+  ros_glue::NavigatorParams params_;
+  tf2_ros::Buffer tf_;
+  tf2_ros::TransformListener tf_listener_;
+  std::unique_ptr<social_layer::CostmapHost> global_costmap_, local_costmap_;
+  std::mutex planner_mutex_;  // planner_ (control thread) vs dynamic_reconfigure
+  std::unique_ptr<core::Planner> planner_;
+  std::unique_ptr<core::GlobalPlanner> global_planner_;
+  std::unique_ptr<dynamic_reconfigure::Server<dwa_social::DWASocialConfig>> reconfigure_;
+
+  ros::Publisher cmd_pub_, global_plan_pub_, local_plan_pub_, candidates_pub_, scores_pub_, action_goal_pub_;
+  ros::Subscriber odom_sub_, scan_sub_, simple_goal_sub_;
+
+  mutable std::mutex state_mutex_;  // odom / scan state from subscriber threads
+  double odom_v_ = 0.0, odom_w_ = 0.0;
+  ros::Time odom_stamp_, scan_stamp_;
+  bool have_odom_ = false, have_scan_ = false;
+
+  geometry_msgs::PoseStamped goal_global_;
+  core::Path2 global_path_;  // global frame
+  std::unique_ptr<ActionServer> server_;
+};
+
+}  // namespace dwa_social

@@ -1,0 +1,293 @@
+#include "dwa_social/core/planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "dwa_social/core/admissible_velocities.h"
+#include "dwa_social/core/dynamic_window.h"
+#include "dwa_social/critics/clearance.h"
+#include "dwa_social/critics/heading.h"
+#include "dwa_social/critics/oscillation.h"
+#include "dwa_social/critics/path_alignment.h"
+#include "dwa_social/critics/social_cost.h"
+#include "dwa_social/critics/velocity.h"
+#include "social_layer/core/cost_values.h"
+
+namespace dwa_social
+{
+namespace core
+{
+namespace costs = social_layer::costs;
+
+const char* toString(PlanStatus status)
+{
+  switch (status)
+  {
+    case PlanStatus::kFollowing:
+      return "following";
+    case PlanStatus::kRotatingToGoal:
+      return "rotating_to_goal";
+    case PlanStatus::kGoalReached:
+      return "goal_reached";
+    case PlanStatus::kNoAdmissibleTrajectory:
+      return "no_admissible_trajectory";
+    case PlanStatus::kInvalidInput:
+      return "invalid_input";
+  }
+  return "unknown";
+}
+
+namespace
+{
+bool finitePose(const Pose2& p)
+{
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
+}
+
+// n evenly spaced samples over [lo, hi] (one sample: hi, the fastest).
+double sample(const Interval& in, int n, int k)
+{
+  if (n <= 1 || in.max <= in.min)
+    return in.max;
+  return in.min + (in.max - in.min) * static_cast<double>(k) / static_cast<double>(n - 1);
+}
+
+const char* collisionReason(std::uint8_t cost)
+{
+  if (cost == costs::LETHAL_OBSTACLE)
+    return "footprint touches a lethal cell (254) at this distance along the trajectory (m)";
+  if (cost == costs::INSCRIBED_INFLATED_OBSTACLE)
+    return "footprint touches an inscribed-inflated cell (253) at this distance along the trajectory (m)";
+  return "footprint reaches unknown space or leaves the costmap at this distance along the trajectory (m)";
+}
+
+PlanResult zeroResult(PlanStatus status, std::string reason)
+{
+  PlanResult r;
+  r.status = status;
+  r.reason = std::move(reason);
+  return r;
+}
+}  // namespace
+
+Planner::Planner(const PlannerParams& params) : params_(params)
+{
+  params_.validate();
+  buildCritics();
+  view_.setOptions(params_.unknown_is_lethal, params_.clearance_max);
+}
+
+void Planner::buildCritics()
+{
+  const CriticWeights& w = params_.weights;
+  scorer_ = Scorer();
+  scorer_.addCritic(std::make_unique<critics::OscillationCritic>(params_.oscillation_reset_dist,
+                                                                 params_.oscillation_reset_angle));
+  scorer_.addCritic(std::make_unique<critics::HeadingCritic>(w.heading, params_.carrot_distance));
+  scorer_.addCritic(std::make_unique<critics::ClearanceCritic>(w.clearance));
+  scorer_.addCritic(std::make_unique<critics::VelocityCritic>(w.velocity));
+  scorer_.addCritic(std::make_unique<critics::SocialCostCritic>(w.social, params_.social_norm_floor));
+  scorer_.addCritic(std::make_unique<critics::PathAlignmentCritic>(w.path, params_.path_norm_floor));
+}
+
+void Planner::setParams(const PlannerParams& params)
+{
+  params.validate();
+  params_ = params;
+  // Critics keep their memory (oscillation) across a live retune; only their settings change.
+  scorer_.find("heading")->setWeight(params_.weights.heading);
+  static_cast<critics::HeadingCritic*>(scorer_.find("heading"))->setCarrotDistance(params_.carrot_distance);
+  scorer_.find("clearance")->setWeight(params_.weights.clearance);
+  scorer_.find("velocity")->setWeight(params_.weights.velocity);
+  scorer_.find("social")->setWeight(params_.weights.social);
+  static_cast<critics::SocialCostCritic*>(scorer_.find("social"))->setNormalisationFloor(params_.social_norm_floor);
+  scorer_.find("path")->setWeight(params_.weights.path);
+  static_cast<critics::PathAlignmentCritic*>(scorer_.find("path"))->setNormalisationFloor(params_.path_norm_floor);
+  static_cast<critics::OscillationCritic*>(scorer_.find("oscillation"))
+      ->setResets(params_.oscillation_reset_dist, params_.oscillation_reset_angle);
+  view_.setOptions(params_.unknown_is_lethal, params_.clearance_max);
+}
+
+void Planner::setGoal(const Pose2& goal)
+{
+  goal_ = goal;
+  has_goal_ = finitePose(goal);
+  xy_latched_ = false;
+  scorer_.reset();
+}
+
+void Planner::moveGoal(const Pose2& goal)
+{
+  if (finitePose(goal))
+    goal_ = goal;
+}
+
+bool Planner::isGoalReached(const Pose2& robot) const
+{
+  if (!has_goal_)
+    return false;
+  const bool xy = xy_latched_ || std::hypot(goal_.x - robot.x, goal_.y - robot.y) <= params_.goal.xy_goal_tolerance;
+  return xy && std::fabs(std::remainder(goal_.theta - robot.theta, 2.0 * M_PI)) <= params_.goal.yaw_goal_tolerance;
+}
+
+double Planner::distanceToCollision(const Trajectory& traj, const FootprintStats& stats) const
+{
+  if (stats.collision)
+    return stats.collision_distance;
+  // The robot runs (v, w) for one control period and then brakes along the same arc: the arc must be
+  // free for that distance. When the horizon is shorter, look past it.
+  const double speed = std::fabs(traj.v);
+  const double needed = speed * params_.control_period + stoppingDistance(speed, params_.limits.decel_lim_x);
+  const double simulated = traj.arcLength(traj.poses.size() - 1);
+  if (speed <= 0.0 || needed <= simulated || traj.dt <= 0.0)
+    return std::numeric_limits<double>::infinity();
+  Pose2 p = traj.poses.back();
+  const double step = speed * traj.dt;
+  for (double s = simulated + step; s < needed + step; s += step)
+  {
+    p = extendPose(p, traj.v, traj.w, traj.dt, 1);
+    if (view_.isColliding(view_.footprintCost(p)))
+      return s;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+PlanResult Planner::rotateToGoal(const Pose2& robot, double v, double w)
+{
+  const double err = std::remainder(goal_.theta - robot.theta, 2.0 * M_PI);
+  const KinematicLimits& lim = params_.limits;
+  // Proportional turn, slow enough to stop at the goal yaw, inside V_s and V_d.
+  double w_cmd = params_.goal.rotate_gain * err;
+  const double w_stop = std::sqrt(2.0 * lim.decel_lim_theta * std::fabs(err));
+  w_cmd = std::max(-w_stop, std::min(w_stop, w_cmd));
+  const VelocityWindow win = dynamicWindow(lim, v, w, params_.control_period);
+  w_cmd = std::max(win.w.min, std::min(win.w.max, w_cmd));
+  // Stop translating as fast as the window allows.
+  const double v_cmd = std::max(win.v.min, std::min(win.v.max, 0.0));
+  candidates_.resize(std::max<std::size_t>(candidates_.size(), 1));
+  stats_.resize(std::max<std::size_t>(stats_.size(), 1));
+  rollout(robot, v_cmd, w_cmd, params_.rollout, candidates_[0]);
+  view_.evaluate(candidates_[0], stats_[0]);
+  candidate_count_ = 1;
+  table_.reset(1, scorer_.size());
+  if (stats_[0].collision)
+  {
+    table_.reject(0, Rejection{ "footprint", collisionReason(stats_[0].collision_cost), stats_[0].collision_distance });
+    return zeroResult(PlanStatus::kNoAdmissibleTrajectory,
+                      "rotating in place to the goal yaw is blocked: " + table_.rejection(0).describe());
+  }
+  table_.best_ = 0;
+  table_.total_[0] = 0.0;
+  PlanResult r;
+  r.status = PlanStatus::kRotatingToGoal;
+  r.v = v_cmd;
+  r.w = w_cmd;
+  r.best = 0;
+  return r;
+}
+
+std::string Planner::summariseRejections() const
+{
+  std::map<std::string, std::size_t> by_critic;
+  for (std::size_t i = 0; i < candidate_count_; ++i)
+    ++by_critic[table_.rejection(i).critic];
+  std::ostringstream s;
+  s << "all " << candidate_count_ << " trajectories rejected:";
+  for (const auto& kv : by_critic)
+    s << " " << kv.first << " x" << kv.second;
+  if (candidate_count_ > 0)
+    s << "; e.g. " << table_.rejection(candidate_count_ / 2).describe();
+  return s.str();
+}
+
+PlanResult Planner::computeVelocityCommands(const Pose2& robot, double v, double w,
+                                            const social_layer::core::GridView& grid)
+{
+  candidate_count_ = 0;
+  table_.reset(0, scorer_.size());
+  if (!has_goal_)
+    return zeroResult(PlanStatus::kInvalidInput, "no goal");
+  if (!finitePose(robot) || !std::isfinite(v) || !std::isfinite(w))
+    return zeroResult(PlanStatus::kInvalidInput, "robot pose or velocity is not finite");
+  if (grid.data == nullptr || grid.size_x == 0 || grid.size_y == 0)
+    return zeroResult(PlanStatus::kInvalidInput, "empty costmap");
+  view_.update(grid);
+
+  const double d_goal = std::hypot(goal_.x - robot.x, goal_.y - robot.y);
+  const bool within_xy = d_goal <= params_.goal.xy_goal_tolerance;
+  if (within_xy && params_.goal.latch_xy_goal_tolerance)
+    xy_latched_ = true;
+  if (within_xy || xy_latched_)
+  {
+    if (std::fabs(std::remainder(goal_.theta - robot.theta, 2.0 * M_PI)) <= params_.goal.yaw_goal_tolerance)
+      return zeroResult(PlanStatus::kGoalReached, "");
+    PlanResult r = rotateToGoal(robot, v, w);
+    if (r.status == PlanStatus::kRotatingToGoal)
+      scorer_.onCommand(robot, r.v, r.w);
+    return r;
+  }
+
+  const VelocityWindow win = dynamicWindow(params_.limits, v, w, params_.control_period);
+  const int nv = params_.vx_samples, nw = params_.vth_samples;
+  const std::size_t n = static_cast<std::size_t>(nv) * static_cast<std::size_t>(nw);
+  if (candidates_.size() < n)
+  {
+    candidates_.resize(n);
+    stats_.resize(n);
+  }
+  candidate_count_ = n;
+  table_.reset(n, scorer_.size());
+
+  CriticContext ctx;
+  ctx.robot = robot;
+  ctx.v = v;
+  ctx.w = w;
+  ctx.plan = &plan_;
+  ctx.plan_nearest = nearestVertex(plan_, robot.x, robot.y);
+  ctx.goal = goal_;
+  ctx.view = &view_;
+  ctx.limits = &params_.limits;
+  scorer_.prepare(ctx);
+
+  std::size_t i = 0;
+  for (int a = 0; a < nv; ++a)
+  {
+    const double vs = sample(win.v, nv, a);
+    for (int b = 0; b < nw; ++b, ++i)
+    {
+      const double ws = sample(win.w, nw, b);
+      Trajectory& traj = candidates_[i];
+      rollout(robot, vs, ws, params_.rollout, traj);
+      FootprintStats& st = stats_[i];
+      view_.evaluate(traj, st);
+      if (st.collision)
+      {
+        table_.reject(i, Rejection{ "footprint", collisionReason(st.collision_cost), st.collision_distance });
+        continue;
+      }
+      const Admissibility adm = checkAdmissible(vs, ws, distanceToCollision(traj, st), params_.limits);
+      if (!adm.admissible)
+      {
+        table_.reject(i, Rejection{ "admissible_velocities", adm.reason, adm.max_v });
+        continue;
+      }
+      scorer_.scoreCandidate(i, traj, st, table_);
+    }
+  }
+  scorer_.finalise(table_);
+  const int best = table_.best();
+  if (best < 0)
+    return zeroResult(PlanStatus::kNoAdmissibleTrajectory, summariseRejections());
+  PlanResult r;
+  r.status = PlanStatus::kFollowing;
+  r.v = candidates_[static_cast<std::size_t>(best)].v;
+  r.w = candidates_[static_cast<std::size_t>(best)].w;
+  r.best = best;
+  scorer_.onCommand(robot, r.v, r.w);
+  return r;
+}
+
+}  // namespace core
+}  // namespace dwa_social

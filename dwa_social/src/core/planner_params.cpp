@@ -1,0 +1,37 @@
+#include "dwa_social/core/planner_params.h"
+
+#include <cmath>
+
+#include "dwa_social/core/validation.h"
+
+namespace dwa_social
+{
+namespace core
+{
+void PlannerParams::validate() const
+{
+  limits.validate();
+  rollout.validate();
+  requireParam(vx_samples >= 1 && vx_samples <= 1000, "vx_samples", vx_samples, "in [1, 1000]");
+  requireParam(vth_samples >= 1 && vth_samples <= 1000, "vth_samples", vth_samples, "in [1, 1000]");
+  requireParam(control_period > 0.0 && control_period <= 10.0, "controller_frequency", 1.0 / control_period,
+               "in [0.1, inf) (Hz)");
+  requireParam(weights.heading >= 0.0, "heading_weight", weights.heading, ">= 0");
+  requireParam(weights.clearance >= 0.0, "clearance_weight", weights.clearance, ">= 0");
+  requireParam(weights.velocity >= 0.0, "velocity_weight", weights.velocity, ">= 0");
+  requireParam(weights.social >= 0.0, "social_weight", weights.social, ">= 0");
+  requireParam(weights.path >= 0.0, "path_weight", weights.path, ">= 0");
+  requireParam(goal.xy_goal_tolerance > 0.0, "xy_goal_tolerance", goal.xy_goal_tolerance, "> 0 (m)");
+  requireParam(goal.yaw_goal_tolerance > 0.0 && goal.yaw_goal_tolerance <= M_PI, "yaw_goal_tolerance",
+               goal.yaw_goal_tolerance, "in (0, pi] (rad)");
+  requireParam(goal.rotate_gain > 0.0, "rotate_gain", goal.rotate_gain, "> 0 (1/s)");
+  requireParam(clearance_max > 0.0, "clearance_max", clearance_max, "> 0 (m)");
+  requireParam(carrot_distance > 0.0, "carrot_distance", carrot_distance, "> 0 (m)");
+  requireParam(social_norm_floor >= 0.0, "social_norm_floor", social_norm_floor, ">= 0 (cost*s)");
+  requireParam(path_norm_floor >= 0.0, "path_norm_floor", path_norm_floor, ">= 0 (m)");
+  requireParam(oscillation_reset_dist > 0.0, "oscillation_reset_dist", oscillation_reset_dist, "> 0 (m)");
+  requireParam(oscillation_reset_angle > 0.0, "oscillation_reset_angle", oscillation_reset_angle, "> 0 (rad)");
+}
+
+}  // namespace core
+}  // namespace dwa_social

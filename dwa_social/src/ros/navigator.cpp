@@ -1,0 +1,417 @@
+#include "dwa_social/ros/navigator.h"
+
+#include <cmath>
+
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Path.h>
+#include <std_msgs/Float64MultiArray.h>
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "dwa_social/ros/visualization.h"
+
+namespace dwa_social
+{
+namespace
+{
+core::Pose2 toPose2(const geometry_msgs::PoseStamped& p)
+{
+  return core::Pose2{ p.pose.position.x, p.pose.position.y, tf2::getYaw(p.pose.orientation) };
+}
+
+bool finiteQuaternion(const geometry_msgs::Quaternion& q)
+{
+  const double n = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
+  return std::isfinite(n) && std::fabs(n - 1.0) < 1e-2;
+}
+}  // namespace
+
+Navigator::Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
+  : nh_(nh), pnh_(private_nh), tf_(ros::Duration(10.0)), tf_listener_(tf_)
+{
+  params_ = ros_glue::loadNavigatorParams(pnh_);
+  const double period = 1.0 / params_.controller_frequency;
+  planner_ = std::make_unique<core::Planner>(
+      ros_glue::loadPlannerParams(ros::NodeHandle(pnh_, "DWASocialPlannerROS"), period));
+  global_planner_ =
+      std::make_unique<core::GlobalPlanner>(ros_glue::loadGlobalPlannerParams(ros::NodeHandle(pnh_, "global_planner")));
+  global_costmap_ = std::make_unique<social_layer::CostmapHost>("global_costmap", ros::NodeHandle(pnh_, "global_costmap"), tf_);
+  local_costmap_ = std::make_unique<social_layer::CostmapHost>("local_costmap", ros::NodeHandle(pnh_, "local_costmap"), tf_);
+  planner_->setFootprint(local_costmap_->layeredCostmap().footprint());
+
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+  global_plan_pub_ = pnh_.advertise<nav_msgs::Path>("global_plan", 1, true);
+  local_plan_pub_ = pnh_.advertise<nav_msgs::Path>("local_plan", 1);
+  candidates_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("candidate_trajectories", 1);
+  scores_pub_ = pnh_.advertise<std_msgs::Float64MultiArray>("critic_scores", 1);
+  action_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
+  odom_sub_ = nh_.subscribe("odom", 10, &Navigator::odomCallback, this);
+  scan_sub_ = nh_.subscribe("scan", 10, &Navigator::scanCallback, this);
+  simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &Navigator::simpleGoal, this);
+
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<dwa_social::DWASocialConfig>>(
+      ros::NodeHandle(pnh_, "DWASocialPlannerROS"));
+  reconfigure_->setCallback([this](dwa_social::DWASocialConfig& c, uint32_t level) { reconfigure(c, level); });
+
+  global_costmap_->start();
+  local_costmap_->start();
+  server_ = std::make_unique<ActionServer>(nh_, "move_base",
+                                           [this](const move_base_msgs::MoveBaseGoalConstPtr& g) { execute(g); }, false);
+  server_->start();
+  ROS_INFO("navigator: ready (global costmap in '%s', local costmap in '%s', %.1f Hz control)",
+           global_costmap_->globalFrame().c_str(), local_costmap_->globalFrame().c_str(), params_.controller_frequency);
+}
+
+Navigator::~Navigator()
+{
+  if (server_)
+    server_->shutdown();
+  if (global_costmap_)
+    global_costmap_->stop();
+  if (local_costmap_)
+    local_costmap_->stop();
+}
+
+void Navigator::reconfigure(dwa_social::DWASocialConfig& c, uint32_t)
+{
+  std::lock_guard<std::mutex> lock(planner_mutex_);
+  core::PlannerParams p = planner_->params();
+  p.weights.heading = c.heading_weight;
+  p.weights.clearance = c.clearance_weight;
+  p.weights.velocity = c.velocity_weight;
+  p.weights.social = c.social_weight;
+  p.weights.path = c.path_weight;
+  p.limits.max_vel_x = c.max_vel_x;
+  p.limits.max_vel_theta = c.max_vel_theta;
+  p.rollout.sim_time = c.sim_time;
+  p.vx_samples = c.vx_samples;
+  p.vth_samples = c.vth_samples;
+  try
+  {
+    planner_->setParams(p);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_ERROR("navigator: dynamic_reconfigure refused, keeping the previous parameters: %s", e.what());
+  }
+}
+
+void Navigator::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
+{
+  const double v = msg->twist.twist.linear.x, w = msg->twist.twist.angular.z;
+  if (!std::isfinite(v) || !std::isfinite(w))
+  {
+    ROS_WARN_THROTTLE(2.0, "navigator: odom with non-finite velocity ignored (the watchdog will stop the robot)");
+    return;
+  }
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  odom_v_ = v;
+  odom_w_ = w;
+  odom_stamp_ = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
+  have_odom_ = true;
+}
+
+void Navigator::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
+{
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  scan_stamp_ = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
+  have_scan_ = true;
+}
+
+void Navigator::simpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg)
+{
+  // As move_base: re-publish as an action goal so rviz's 2D Nav Goal goes through the action server.
+  move_base_msgs::MoveBaseActionGoal action_goal;
+  action_goal.header.stamp = ros::Time::now();
+  action_goal.goal.target_pose = *msg;
+  action_goal_pub_.publish(action_goal);
+}
+
+std::string Navigator::staleReason(const ros::Time& now) const
+{
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  char buf[160];
+  if (!have_odom_)
+    return "no odom received on '" + odom_sub_.getTopic() + "'";
+  const double odom_age = (now - odom_stamp_).toSec();
+  if (odom_age > params_.odom_timeout || odom_age < -params_.odom_timeout)
+  {
+    std::snprintf(buf, sizeof(buf), "odom is %.2f s old (odom_timeout %.2f s)", odom_age, params_.odom_timeout);
+    return buf;
+  }
+  if (params_.scan_timeout > 0.0)
+  {
+    if (!have_scan_)
+      return "no scan received on '" + scan_sub_.getTopic() + "'";
+    const double scan_age = (now - scan_stamp_).toSec();
+    if (scan_age > params_.scan_timeout || scan_age < -params_.scan_timeout)
+    {
+      std::snprintf(buf, sizeof(buf), "scan is %.2f s old (scan_timeout %.2f s)", scan_age, params_.scan_timeout);
+      return buf;
+    }
+  }
+  if (local_costmap_->lastUpdateTime() <= 0.0)
+    return "local costmap not updated yet (waiting for TF / the first update)";
+  const double costmap_age = now.toSec() - local_costmap_->lastUpdateTime();
+  if (costmap_age > params_.costmap_timeout)
+  {
+    std::snprintf(buf, sizeof(buf), "local costmap is %.2f s old (costmap_timeout %.2f s)", costmap_age,
+                  params_.costmap_timeout);
+    return buf;
+  }
+  if (!local_costmap_->isCurrent())
+    return "local costmap is not current: " + local_costmap_->staleReason();
+  return "";
+}
+
+bool Navigator::toGlobalFrame(const geometry_msgs::PoseStamped& in, geometry_msgs::PoseStamped& out,
+                              std::string& reason)
+{
+  if (!std::isfinite(in.pose.position.x) || !std::isfinite(in.pose.position.y) || !finiteQuaternion(in.pose.orientation))
+  {
+    reason = "goal pose is not finite or its quaternion is not normalised";
+    return false;
+  }
+  geometry_msgs::PoseStamped stamped = in;
+  if (stamped.header.frame_id.empty())
+    stamped.header.frame_id = global_costmap_->globalFrame();
+  stamped.header.stamp = ros::Time(0);  // latest transform: goals are given once and meant "now"
+  try
+  {
+    out = tf_.transform(stamped, global_costmap_->globalFrame(), ros::Duration(0.5));
+    return true;
+  }
+  catch (const tf2::TransformException& e)
+  {
+    reason = std::string("cannot transform the goal into '") + global_costmap_->globalFrame() + "': " + e.what();
+    return false;
+  }
+}
+
+bool Navigator::planGlobal(std::string& reason)
+{
+  geometry_msgs::PoseStamped robot;
+  if (!global_costmap_->getRobotPose(robot))
+  {
+    reason = "no robot pose in the global costmap frame";
+    return false;
+  }
+  core::GlobalPlan plan;
+  {
+    std::lock_guard<std::mutex> lock(global_costmap_->mutex());
+    plan = global_planner_->makePlan(global_costmap_->layeredCostmap().costmap().view(), robot.pose.position.x,
+                                     robot.pose.position.y, goal_global_.pose.position.x, goal_global_.pose.position.y);
+  }
+  if (!plan.ok)
+  {
+    reason = plan.reason;
+    return false;
+  }
+  global_path_ = plan.path;
+  std_msgs::Header header;
+  header.frame_id = global_costmap_->globalFrame();
+  header.stamp = ros::Time::now();
+  global_plan_pub_.publish(ros_glue::toPath(global_path_, header));
+  return true;
+}
+
+bool Navigator::globalPlanBlocked()
+{
+  geometry_msgs::PoseStamped robot;
+  if (global_path_.empty() || !global_costmap_->getRobotPose(robot))
+    return false;
+  const std::size_t from = core::nearestVertex(global_path_, robot.pose.position.x, robot.pose.position.y);
+  std::lock_guard<std::mutex> lock(global_costmap_->mutex());
+  return global_planner_->isBlocked(global_costmap_->layeredCostmap().costmap().view(), global_path_, from);
+}
+
+void Navigator::publishCommand(double v, double w)
+{
+  geometry_msgs::Twist cmd;
+  cmd.linear.x = v;
+  cmd.angular.z = w;
+  cmd_pub_.publish(cmd);
+}
+
+void Navigator::publishZero()
+{
+  publishCommand(0.0, 0.0);
+}
+
+core::PlanResult Navigator::controlOnce(bool first_cycle)
+{
+  core::PlanResult result;
+  result.status = core::PlanStatus::kInvalidInput;
+  geometry_msgs::PoseStamped robot;
+  if (!local_costmap_->getRobotPose(robot))
+  {
+    result.reason = "no robot pose in the local costmap frame";
+    return result;
+  }
+  // The global plan and goal as seen in the local costmap's frame now.
+  const std::string& local_frame = local_costmap_->globalFrame();
+  geometry_msgs::TransformStamped g2l;
+  try
+  {
+    g2l = tf_.lookupTransform(local_frame, global_costmap_->globalFrame(), ros::Time(0));
+  }
+  catch (const tf2::TransformException& e)
+  {
+    result.reason = std::string("no transform from the global to the local costmap frame: ") + e.what();
+    return result;
+  }
+  const double tx = g2l.transform.translation.x, ty = g2l.transform.translation.y;
+  const double yaw = tf2::getYaw(g2l.transform.rotation), c = std::cos(yaw), s = std::sin(yaw);
+  core::Path2 local_path;
+  local_path.reserve(global_path_.size());
+  for (const auto& p : global_path_)
+    local_path.push_back(social_layer::core::Point2{ tx + c * p.x - s * p.y, ty + s * p.x + c * p.y });
+  const core::Pose2 goal_g = toPose2(goal_global_);
+  const core::Pose2 goal_local{ tx + c * goal_g.x - s * goal_g.y, ty + s * goal_g.x + c * goal_g.y, goal_g.theta + yaw };
+  double v, w;
+  {
+    std::lock_guard<std::mutex> lock(state_mutex_);
+    v = odom_v_;
+    w = odom_w_;
+  }
+  std::lock_guard<std::mutex> planner_lock(planner_mutex_);
+  if (first_cycle)
+    planner_->setGoal(goal_local);
+  else
+    planner_->moveGoal(goal_local);
+  planner_->setPlan(local_path);
+  {
+    std::lock_guard<std::mutex> lock(local_costmap_->mutex());
+    planner_->setFootprint(local_costmap_->layeredCostmap().footprint());
+    result = planner_->computeVelocityCommands(toPose2(robot), v, w, local_costmap_->layeredCostmap().costmap().view());
+  }
+  std_msgs::Header header;
+  header.frame_id = local_frame;
+  header.stamp = ros::Time::now();
+  if (result.best >= 0)
+    local_plan_pub_.publish(ros_glue::toPath(planner_->candidates()[static_cast<std::size_t>(result.best)], header));
+  if (params_.publish_candidates && candidates_pub_.getNumSubscribers() > 0)
+    candidates_pub_.publish(ros_glue::candidateMarkers(*planner_, header));
+  scores_pub_.publish(ros_glue::criticScores(*planner_, result));
+  return result;
+}
+
+void Navigator::execute(const move_base_msgs::MoveBaseGoalConstPtr& goal_msg)
+{
+  std::string reason;
+  if (!toGlobalFrame(goal_msg->target_pose, goal_global_, reason))
+  {
+    ROS_ERROR("navigator: goal refused: %s", reason.c_str());
+    server_->setAborted(emptyResult(), reason);
+    return;
+  }
+  ROS_INFO("navigator: new goal (%.2f, %.2f) in '%s'", goal_global_.pose.position.x, goal_global_.pose.position.y,
+           goal_global_.header.frame_id.c_str());
+  global_path_.clear();
+  bool first_cycle = true;
+  ros::Time last_plan_ok = ros::Time::now(), last_plan_try, last_valid_cmd = ros::Time::now();
+  ros::Rate rate(params_.controller_frequency);
+  while (nh_.ok())
+  {
+    if (server_->isPreemptRequested())
+    {
+      if (server_->isNewGoalAvailable())
+      {
+        const auto next = server_->acceptNewGoal();
+        if (!toGlobalFrame(next->target_pose, goal_global_, reason))
+        {
+          publishZero();
+          ROS_ERROR("navigator: goal refused: %s", reason.c_str());
+          server_->setAborted(emptyResult(), reason);
+          return;
+        }
+        ROS_INFO("navigator: goal replaced by (%.2f, %.2f)", goal_global_.pose.position.x, goal_global_.pose.position.y);
+        global_path_.clear();
+        first_cycle = true;
+        last_plan_ok = last_valid_cmd = ros::Time::now();
+      }
+      else
+      {
+        publishZero();
+        ROS_INFO("navigator: goal cancelled");
+        server_->setPreempted();
+        return;
+      }
+    }
+    const ros::Time now = ros::Time::now();
+    // Global plan: at planner_frequency, when missing, and when the route became blocked.
+    const bool due = params_.planner_frequency > 0.0 && (now - last_plan_try).toSec() >= 1.0 / params_.planner_frequency;
+    if (global_path_.empty() || due || globalPlanBlocked())
+    {
+      last_plan_try = now;
+      if (planGlobal(reason))
+        last_plan_ok = now;
+      else
+      {
+        ROS_WARN_THROTTLE(1.0, "navigator: global planning failed: %s", reason.c_str());
+        if (global_path_.empty() || globalPlanBlocked())
+          global_path_.clear();
+        if ((now - last_plan_ok).toSec() > params_.planner_patience)
+        {
+          publishZero();
+          server_->setAborted(emptyResult(), "no global plan for planner_patience: " + reason);
+          return;
+        }
+      }
+    }
+    const std::string stale = staleReason(now);
+    core::PlanResult result;
+    if (!stale.empty())
+    {
+      publishZero();
+      ROS_WARN_THROTTLE(1.0, "navigator: watchdog, robot stopped: %s", stale.c_str());
+      result.reason = stale;
+    }
+    else if (global_path_.empty())
+    {
+      publishZero();
+      result.reason = "waiting for a global plan";
+    }
+    else
+    {
+      result = controlOnce(first_cycle);
+      first_cycle = false;
+      switch (result.status)
+      {
+        case core::PlanStatus::kGoalReached:
+          publishZero();
+          ROS_INFO("navigator: goal reached");
+          server_->setSucceeded(emptyResult(), "goal reached");
+          return;
+        case core::PlanStatus::kFollowing:
+        case core::PlanStatus::kRotatingToGoal:
+          publishCommand(result.v, result.w);
+          last_valid_cmd = now;
+          break;
+        case core::PlanStatus::kNoAdmissibleTrajectory:
+        case core::PlanStatus::kInvalidInput:
+          publishZero();
+          ROS_WARN_THROTTLE(1.0, "navigator: zero command: %s", result.reason.c_str());
+          break;
+      }
+    }
+    if (result.status != core::PlanStatus::kFollowing && result.status != core::PlanStatus::kRotatingToGoal &&
+        (now - last_valid_cmd).toSec() > params_.controller_patience)
+    {
+      publishZero();
+      ROS_ERROR("navigator: aborting, no valid command for controller_patience (%.1f s): %s",
+                params_.controller_patience, result.reason.c_str());
+      server_->setAborted(emptyResult(), "no valid command for controller_patience: " + result.reason);
+      return;
+    }
+    move_base_msgs::MoveBaseFeedback feedback;
+    if (global_costmap_->getRobotPose(feedback.base_position))
+      server_->publishFeedback(feedback);
+    rate.sleep();
+  }
+  publishZero();
+  server_->setAborted(emptyResult(), "navigator shutting down");
+}
+
+}  // namespace dwa_social

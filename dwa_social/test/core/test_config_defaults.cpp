@@ -1,0 +1,106 @@
+// config/navigator.yaml mirrors the parameter structs: every DWA and global-planner key there equals
+// the struct default (so the YAML documents the real defaults), and every struct key appears in it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "dwa_social/core/global_planner.h"
+#include "dwa_social/core/planner_params.h"
+
+namespace
+{
+// The "key: value" lines of one top-level block (2-space indented) of the YAML; comments skipped.
+std::map<std::string, std::string> block(const std::string& path, const std::string& name)
+{
+  std::ifstream in(path);
+  std::map<std::string, std::string> out;
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line))
+  {
+    if (line.empty() || line[0] == '#')
+      continue;
+    if (line[0] != ' ')
+    {
+      inside = line.rfind(name + ":", 0) == 0;
+      continue;
+    }
+    if (!inside || line.rfind("  ", 0) != 0 || line[2] == ' ' || line[2] == '#')
+      continue;
+    const auto colon = line.find(':');
+    std::string value = line.substr(colon + 1);
+    value.erase(0, value.find_first_not_of(' '));
+    out[line.substr(2, colon - 2)] = value;
+  }
+  return out;
+}
+
+double num(const std::map<std::string, std::string>& m, const std::string& key)
+{
+  const auto it = m.find(key);
+  if (it == m.end())
+  {
+    ADD_FAILURE() << "navigator.yaml lacks " << key;
+    return std::nan("");
+  }
+  if (it->second == "true")
+    return 1.0;
+  if (it->second == "false")
+    return 0.0;
+  return std::stod(it->second);
+}
+}  // namespace
+
+TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
+{
+  const auto y = block(std::string(DWA_SOCIAL_CONFIG_DIR) + "/navigator.yaml", "DWASocialPlannerROS");
+  ASSERT_FALSE(y.empty()) << "no DWASocialPlannerROS block in " << DWA_SOCIAL_CONFIG_DIR;
+  const dwa_social::core::PlannerParams d;
+  const std::map<std::string, double> expected = {
+    { "min_vel_x", d.limits.min_vel_x },
+    { "max_vel_x", d.limits.max_vel_x },
+    { "max_vel_theta", d.limits.max_vel_theta },
+    { "acc_lim_x", d.limits.acc_lim_x },
+    { "acc_lim_theta", d.limits.acc_lim_theta },
+    { "decel_lim_x", d.limits.decel_lim_x },
+    { "decel_lim_theta", d.limits.decel_lim_theta },
+    { "sim_time", d.rollout.sim_time },
+    { "sim_granularity", d.rollout.sim_granularity },
+    { "angular_sim_granularity", d.rollout.angular_sim_granularity },
+    { "vx_samples", d.vx_samples },
+    { "vth_samples", d.vth_samples },
+    { "heading_weight", d.weights.heading },
+    { "clearance_weight", d.weights.clearance },
+    { "velocity_weight", d.weights.velocity },
+    { "social_weight", d.weights.social },
+    { "path_weight", d.weights.path },
+    { "xy_goal_tolerance", d.goal.xy_goal_tolerance },
+    { "yaw_goal_tolerance", d.goal.yaw_goal_tolerance },
+    { "latch_xy_goal_tolerance", d.goal.latch_xy_goal_tolerance ? 1.0 : 0.0 },
+    { "rotate_gain", d.goal.rotate_gain },
+    { "clearance_max", d.clearance_max },
+    { "carrot_distance", d.carrot_distance },
+    { "social_norm_floor", d.social_norm_floor },
+    { "path_norm_floor", d.path_norm_floor },
+    { "oscillation_reset_dist", d.oscillation_reset_dist },
+    { "oscillation_reset_angle", d.oscillation_reset_angle },
+    { "unknown_is_lethal", d.unknown_is_lethal ? 1.0 : 0.0 },
+  };
+  EXPECT_EQ(y.size(), expected.size()) << "navigator.yaml has keys the struct does not know (or lacks some)";
+  for (const auto& kv : expected)
+    EXPECT_DOUBLE_EQ(num(y, kv.first), kv.second) << kv.first;
+}
+
+TEST(ConfigDefaults, NavigatorYamlGlobalPlannerBlockEqualsDefaults)
+{
+  const auto y = block(std::string(DWA_SOCIAL_CONFIG_DIR) + "/navigator.yaml", "global_planner");
+  const dwa_social::core::GlobalPlannerParams d;
+  EXPECT_EQ(y.size(), 3u);
+  EXPECT_DOUBLE_EQ(num(y, "neutral_cost"), d.neutral_cost);
+  EXPECT_DOUBLE_EQ(num(y, "cost_factor"), d.cost_factor);
+  EXPECT_DOUBLE_EQ(num(y, "allow_unknown"), d.allow_unknown ? 1.0 : 0.0);
+}

@@ -1,0 +1,217 @@
+// The DWA planner on hand-made grids: lethal trajectories rejected with the critic's name, the best
+// command heads for the goal, goal handling (tolerances, rotate in place) and "no admissible
+// trajectory" as a zero command with a reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "dwa_social/core/planner.h"
+#include "social_layer/core/cost_values.h"
+#include "social_layer/core/costmap.h"
+
+using namespace dwa_social::core;
+namespace costs = social_layer::costs;
+using social_layer::core::Costmap;
+
+namespace
+{
+PlannerParams params()
+{
+  PlannerParams p;
+  p.limits.max_vel_x = 0.5;
+  p.limits.acc_lim_x = 2.5;
+  p.limits.acc_lim_theta = 3.2;
+  return p;
+}
+
+Planner makePlanner(const PlannerParams& p = params())
+{
+  Planner planner(p);
+  planner.setFootprint(social_layer::core::makeCircularFootprint(0.2));
+  return planner;
+}
+
+void fillRect(Costmap& m, double x0, double y0, double x1, double y1, std::uint8_t c)
+{
+  for (unsigned j = 0; j < m.sizeY(); ++j)
+    for (unsigned i = 0; i < m.sizeX(); ++i)
+    {
+      double x, y;
+      m.mapToWorld(i, j, x, y);
+      if (x >= x0 && x <= x1 && y >= y0 && y <= y1)
+        m.setCost(i, j, c);
+    }
+}
+}  // namespace
+
+TEST(Planner, DrivesTowardsAGoalAhead)
+{
+  Costmap m(100, 100, 0.05, 0.0, 0.0);
+  Planner planner = makePlanner();
+  planner.setGoal(Pose2{ 4.0, 2.5, 0.0 });
+  const PlanResult r = planner.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 0.3, 0.0, m.view());
+  EXPECT_EQ(r.status, PlanStatus::kFollowing);
+  EXPECT_GT(r.v, 0.3);  // speeds up
+  EXPECT_NEAR(r.w, 0.0, 0.2);
+  EXPECT_EQ(planner.candidateCount(), 6u * 20u);
+  EXPECT_EQ(planner.table().best(), r.best);
+}
+
+TEST(Planner, TurnsTowardsAGoalToTheLeft)
+{
+  Costmap m(100, 100, 0.05, 0.0, 0.0);
+  Planner planner = makePlanner();
+  planner.setGoal(Pose2{ 1.0, 4.5, M_PI / 2 });
+  const PlanResult r = planner.computeVelocityCommands(Pose2{ 1.0, 1.0, 0.0 }, 0.0, 0.0, m.view());
+  EXPECT_EQ(r.status, PlanStatus::kFollowing);
+  EXPECT_GT(r.w, 0.0);
+}
+
+TEST(Planner, RejectsLethalTrajectoriesNamingTheFootprintCheck)
+{
+  Costmap m(100, 100, 0.05, 0.0, 0.0);
+  fillRect(m, 1.35, 0.0, 1.5, 5.0, costs::LETHAL_OBSTACLE);  // a wall 0.35 m ahead
+  Planner planner = makePlanner();
+  planner.setGoal(Pose2{ 4.0, 2.5, 0.0 });
+  const PlanResult r = planner.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 0.5, 0.0, m.view());
+  std::size_t footprint = 0;
+  for (std::size_t i = 0; i < planner.candidateCount(); ++i)
+    if (planner.table().rejected(i) && std::string(planner.table().rejection(i).critic) == "footprint")
+    {
+      ++footprint;
+      EXPECT_NE(planner.table().rejection(i).describe().find("lethal"), std::string::npos);
+      EXPECT_LE(planner.table().rejection(i).value, 0.35 - 0.2 + 0.05);
+    }
+  EXPECT_GT(footprint, 0u);
+  if (r.best >= 0)
+  {
+    // whatever it chose does not touch the wall within the horizon
+    const Trajectory& t = planner.candidates()[static_cast<std::size_t>(r.best)];
+    for (const Pose2& p : t.poses)
+      EXPECT_LT(p.x, 1.35 - 0.2);
+  }
+}
+
+TEST(Planner, NoAdmissibleTrajectoryGivesZeroCommandWithReason)
+{
+  Costmap m(100, 100, 0.05, 0.0, 0.0, costs::INSCRIBED_INFLATED_OBSTACLE);
+  Planner planner = makePlanner();
+  planner.setGoal(Pose2{ 4.0, 2.5, 0.0 });
+  const PlanResult r = planner.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 0.2, 0.0, m.view());
+  EXPECT_EQ(r.status, PlanStatus::kNoAdmissibleTrajectory);
+  EXPECT_TRUE(r.zero());
+  EXPECT_EQ(r.best, -1);
+  EXPECT_NE(r.reason.find("footprint"), std::string::npos);
+  EXPECT_NE(r.reason.find("rejected"), std::string::npos);
+}
+
+TEST(Planner, FastTowardsAnObstacleBeyondTheHorizonIsNotAdmissible)
+{
+  // A short horizon: the wall is beyond the simulated arc but within the braking distance.
+  PlannerParams p = params();
+  p.rollout.sim_time = 0.2;
+  p.limits.max_vel_x = 2.0;
+  p.limits.decel_lim_x = 0.5;  // 2 m/s needs 4 m to stop
+  p.vx_samples = 3;
+  p.vth_samples = 1;
+  Costmap m(200, 100, 0.05, 0.0, 0.0);
+  fillRect(m, 3.0, 0.0, 3.2, 5.0, costs::LETHAL_OBSTACLE);
+  Planner planner = makePlanner(p);
+  planner.setGoal(Pose2{ 9.0, 2.5, 0.0 });
+  const PlanResult r = planner.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 2.0, 0.0, m.view());
+  ASSERT_EQ(planner.candidateCount(), 3u);
+  // samples v in V_d = [1.9, 2.0]... every one needs more than 2 m of free arc
+  bool saw_admissibility = false;
+  for (std::size_t i = 0; i < 3; ++i)
+    if (planner.table().rejected(i))
+      saw_admissibility |= std::string(planner.table().rejection(i).critic) == "admissible_velocities";
+  EXPECT_TRUE(saw_admissibility);
+  EXPECT_EQ(r.status, PlanStatus::kNoAdmissibleTrajectory);
+  EXPECT_NE(r.reason.find("admissible_velocities"), std::string::npos);
+}
+
+TEST(Planner, WithinXyToleranceRotatesInPlaceThenReportsGoalReached)
+{
+  Costmap m(100, 100, 0.05, 0.0, 0.0);
+  Planner planner = makePlanner();
+  planner.setGoal(Pose2{ 2.0, 2.0, M_PI / 2 });
+  PlanResult r = planner.computeVelocityCommands(Pose2{ 2.05, 2.0, 0.0 }, 0.0, 0.0, m.view());
+  EXPECT_EQ(r.status, PlanStatus::kRotatingToGoal);
+  EXPECT_DOUBLE_EQ(r.v, 0.0);
+  EXPECT_GT(r.w, 0.0);
+  EXPECT_LE(r.w, 3.2 * 0.1 + 1e-9);  // V_d from rest
+  // latched: drifting just outside the xy tolerance keeps rotating instead of driving back
+  r = planner.computeVelocityCommands(Pose2{ 2.2, 2.0, 1.0 }, 0.0, 0.3, m.view());
+  EXPECT_EQ(r.status, PlanStatus::kRotatingToGoal);
+  r = planner.computeVelocityCommands(Pose2{ 2.2, 2.0, M_PI / 2 - 0.1 }, 0.0, 0.3, m.view());
+  EXPECT_EQ(r.status, PlanStatus::kGoalReached);
+  EXPECT_TRUE(r.zero());
+  EXPECT_TRUE(planner.isGoalReached(Pose2{ 2.2, 2.0, M_PI / 2 - 0.1 }));
+}
+
+TEST(Planner, InvalidInputIsAResultNotACrash)
+{
+  Costmap m(100, 100, 0.05, 0.0, 0.0);
+  Planner planner = makePlanner();
+  PlanResult r = planner.computeVelocityCommands(Pose2{ 1, 1, 0 }, 0.0, 0.0, m.view());
+  EXPECT_EQ(r.status, PlanStatus::kInvalidInput);
+  EXPECT_EQ(r.reason, "no goal");
+  planner.setGoal(Pose2{ 3, 3, 0 });
+  r = planner.computeVelocityCommands(Pose2{ std::nan(""), 1, 0 }, 0.0, 0.0, m.view());
+  EXPECT_EQ(r.status, PlanStatus::kInvalidInput);
+  EXPECT_TRUE(r.zero());
+  r = planner.computeVelocityCommands(Pose2{ 1, 1, 0 }, std::numeric_limits<double>::infinity(), 0.0, m.view());
+  EXPECT_EQ(r.status, PlanStatus::kInvalidInput);
+  social_layer::core::GridView empty;
+  r = planner.computeVelocityCommands(Pose2{ 1, 1, 0 }, 0.0, 0.0, empty);
+  EXPECT_EQ(r.status, PlanStatus::kInvalidInput);
+}
+
+TEST(Planner, SetParamsRejectsBadValuesAndKeepsTheOldOnes)
+{
+  Planner planner = makePlanner();
+  PlannerParams bad = params();
+  bad.weights.social = -1.0;
+  try
+  {
+    planner.setParams(bad);
+    FAIL();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("social_weight"), std::string::npos);
+  }
+  EXPECT_DOUBLE_EQ(planner.params().weights.social, params().weights.social);
+  PlannerParams good = params();
+  good.weights.heading = 3.0;
+  planner.setParams(good);
+  EXPECT_DOUBLE_EQ(planner.scorer().critic(1).weight(), 3.0);
+}
+
+TEST(PlannerParams, ValidateNamesEveryBadKey)
+{
+  const auto expectNamed = [](PlannerParams p, const std::string& key) {
+    try
+    {
+      p.validate();
+      ADD_FAILURE() << key << " not refused";
+    }
+    catch (const std::invalid_argument& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  PlannerParams p;
+  p.vx_samples = 0;
+  expectNamed(p, "vx_samples");
+  p = PlannerParams();
+  p.goal.yaw_goal_tolerance = 4.0;
+  expectNamed(p, "yaw_goal_tolerance");
+  p = PlannerParams();
+  p.rollout.sim_time = -1;
+  expectNamed(p, "sim_time");
+  p = PlannerParams();
+  p.clearance_max = std::nan("");
+  expectNamed(p, "clearance_max");
+}
