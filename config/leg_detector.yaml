@@ -19,9 +19,11 @@ max_detect_distance: 8.0
 # unit: probability; range: [0, 1]; default: 0.7 (see models/leg_classifier_MODEL_CARD.md)
 leg_probability_threshold: 0.7
 
-# Two legs whose centroids are at most this far apart form one person (at their midpoint).
-# unit: m; range: > 0; default: 0.6
-max_leg_pair_distance: 0.6
+# Two legs whose centres are at most this far apart form one person (at their midpoint).
+# A walking person's legs are up to ~0.75 m apart mid-stride (social_sim gait; angusleigh/leg_tracker
+# pairs up to 0.8 m too).
+# unit: m; range: > 0; default: 0.8
+max_leg_pair_distance: 0.8
 
 # A person seen as a single leg gets confidence = leg probability * this (pairs get
 # 1 - (1 - p1)(1 - p2)).

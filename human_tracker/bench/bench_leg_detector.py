@@ -4,7 +4,9 @@
 Replays every scan of a people bag and an empty-room bag of ../shared/data/leg_tracker_training
 through the detector core (the committed ONNX model, one onnxruntime thread) and prints a markdown
 table of the median time per scan (median over the scans of a recording, then over --repeats passes).
-Without the data it falls back to synthetic 768-beam scans (two people and walls) and says so.
+Without the data it falls back to synthetic 768-beam scans (two people and walls) and says so. When
+social_sim is importable it adds a row of simulated LD19 scans (360 deg, 450 beams) of its
+leg_training_clutter world.
 """
 from __future__ import annotations
 
@@ -20,6 +22,12 @@ try:
     import human_tracker  # noqa: F401 - found through the devel space when built
 except ImportError:  # run straight from the source tree
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
+try:
+    import social_sim  # noqa: F401 - optional; found through the devel space when built
+except ImportError:  # next to human_tracker in the source tree
+    _SIM_SRC = Path(__file__).resolve().parents[2] / "social_sim" / "src"
+    if _SIM_SRC.is_dir():
+        sys.path.insert(0, str(_SIM_SRC))
 
 from human_tracker.core import training_data as td
 from human_tracker.core.leg_classifier import LegClassifier, default_model_path
@@ -53,6 +61,13 @@ def synthetic_recording(n_scans: int) -> dict:
     return {"synthetic 768-beam scans (real data absent)": scans}
 
 
+def sim_recording(n_scans: int) -> dict:
+    """{name: scans} of ``n_scans`` LD19 scans of social_sim's cluttered office (robot standing)."""
+    run = td.SimRun("leg_training_clutter.yaml", seed=1, lidar="ld19", duration=n_scans / 10.0)
+    return {"social_sim leg_training_clutter, LD19 450 beams (6 people)":
+            [item.scan for item in td.iter_sim_scans(run)]}
+
+
 def time_scan(detector: LegDetector, scan) -> np.ndarray:
     """Seconds spent in each stage of :data:`STAGES` for one scan."""
     t0 = time.perf_counter()
@@ -76,6 +91,8 @@ def main(argv=None) -> int:
     parser.add_argument("--repeats", type=int, default=5, help="passes over every recording")
     parser.add_argument("--synthetic-scans", type=int, default=200,
                         help="scans to generate when the real data is absent")
+    parser.add_argument("--sim-scans", type=int, default=200,
+                        help="social_sim LD19 scans to time (0 = none; skipped without social_sim)")
     args = parser.parse_args(argv)
 
     note = ""
@@ -84,6 +101,8 @@ def main(argv=None) -> int:
     else:
         recordings = synthetic_recording(args.synthetic_scans)
         note = f"NOTE: real scans not found in {args.data}; synthetic 768-beam scans used instead."
+    if args.sim_scans > 0 and td.social_sim_available():
+        recordings.update(sim_recording(args.sim_scans))
     detector = LegDetector(LegDetectorParams(), LegClassifier(args.model, threads=1))
 
     rows = []

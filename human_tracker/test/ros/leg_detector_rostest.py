@@ -66,7 +66,8 @@ class LegDetectorNodeTest(unittest.TestCase):
         self.assertEqual(len(out.detections), 1)
         det = out.detections[0]
         self.assertEqual(det.source, Detection.SOURCE_LIDAR)
-        self.assertLess(np.hypot(det.position.x - PERSON[0], det.position.y - PERSON[1]), 0.1)
+        # Leg centres, not the visible arcs' centroids (~5 cm nearer the laser).
+        self.assertLess(np.hypot(det.position.x - PERSON[0], det.position.y - PERSON[1]), 0.03)
         self.assertGreater(det.confidence, 0.9)
         self.assertEqual(len(det.covariance), 4)
 

@@ -9,7 +9,7 @@ from human_tracker.core.leg_features import FEATURE_NAMES
 from human_tracker.core.leg_params import LegDetectorParams
 
 #: Held-out per-cluster figures the committed model must beat at the default threshold (the model
-#: card reports the measured values: about 0.63 recall, 0.34 precision, 4.7 % false positives).
+#: card reports the measured values: 0.64 recall, 0.35 precision, 4.4 % false positives).
 MIN_RECALL = 0.5
 MIN_PRECISION = 0.25
 MAX_FALSE_POSITIVE_RATE = 0.08

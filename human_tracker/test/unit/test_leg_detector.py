@@ -32,8 +32,8 @@ def test_two_leg_arcs_in_front_of_walls_are_one_person_between_them(detector, x,
     assert len(result.legs) == 2
     assert len(result.people) == 1
     person = result.people[0]
-    # The centroid of the visible arc is a few cm nearer than the leg centre.
-    assert np.hypot(person.position[0] - x, person.position[1] - y) < 0.06
+    # The leg centres, not the visible arcs' centroids (which sit ~5 cm nearer the laser).
+    assert np.hypot(person.position[0] - x, person.position[1] - y) < 0.02
     assert person.confidence > 0.9
     assert person.source == SOURCE_LIDAR
     assert np.all(np.linalg.eigvalsh(person.covariance) > 0)
@@ -98,4 +98,4 @@ def test_ld19_style_360_degree_scan_detects_a_person_whose_leg_straddles_the_sea
                                  rng=np.random.default_rng(5))
     result = detector.detect(scan)
     assert len(result.people) == 1
-    np.testing.assert_allclose(result.people[0].position[:2], [-1.95, 0.12], atol=0.06)
+    np.testing.assert_allclose(result.people[0].position[:2], [-2.0, 0.12], atol=0.02)

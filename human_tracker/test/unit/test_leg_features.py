@@ -4,8 +4,10 @@ import math
 import numpy as np
 import pytest
 
-from human_tracker.core.leg_features import FEATURE_NAMES, RADIUS_CAP, compute_features
-from human_tracker.core.scan_clustering import ScanClusters
+from human_tracker.core import leg_features as lf
+from human_tracker.core.leg_features import FEATURE_NAMES, RADIUS_CAP, compute_features, leg_centres
+from human_tracker.core.scan_clustering import ScanClusters, cluster_scan
+from human_tracker.core.training_data import render_synthetic_scan
 
 COL = {name: i for i, name in enumerate(FEATURE_NAMES)}
 
@@ -103,3 +105,100 @@ def test_vectorised_features_equal_features_of_each_cluster_alone():
 
 def test_no_clusters_give_an_empty_feature_matrix():
     assert compute_features(ScanClusters.empty()).shape == (0, len(FEATURE_NAMES))
+
+
+def test_square_line_has_unit_obliquity_and_a_grazing_wall_a_large_one():
+    y = np.linspace(-0.5, 0.5, 11)
+    square = np.column_stack((np.full_like(y, 2.0), y))
+    f = compute_features(clusters_of(square))[0]
+    subtended = 2 * math.atan(0.5 / 2.0)
+    assert f[COL["projected_width"]] == pytest.approx(2.0 * subtended)
+    # Mean spacing 0.1 m over the spacing of 10 beam intervals across the subtended angle at 2 m.
+    assert f[COL["spacing_obliquity"]] == pytest.approx(0.1 / (2.0 * subtended / 10))
+    assert f[COL["boundary_regularity_ratio"]] == pytest.approx(0.0, abs=1e-12)
+    x = np.linspace(2.0, 3.0, 11)
+    grazing = np.column_stack((x, np.full_like(x, 0.3)))   # wall almost along the rays
+    assert compute_features(clusters_of(grazing))[0][COL["spacing_obliquity"]] > 5.0
+
+
+LD19 = dict(n_beams=450, angle_min=-math.pi, angle_increment=2 * math.pi / 450, range_max=12.0)
+
+
+def single_cluster(circle, **layout):
+    scan = render_synthetic_scan([circle], **layout)
+    clusters = cluster_scan(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
+                            scan.range_max)
+    assert clusters.n_clusters == 1
+    return clusters
+
+
+def test_resolution_free_features_agree_between_768_beam_and_ld19_scans_of_one_leg():
+    leg = (1.5, 0.2, 0.06)
+    fine = compute_features(single_cluster(leg))[0]        # 0.35 deg
+    coarse = compute_features(single_cluster(leg, **LD19))[0]   # 0.8 deg
+    assert fine[COL["n_points"]] >= 2 * coarse[COL["n_points"]]   # density-dependent
+    # projected_width spans first to last point: they differ by about one beam spacing.
+    beam_gap = 1.5 * (LD19["angle_increment"] - 0.006135923)
+    assert abs(fine[COL["projected_width"]] - coarse[COL["projected_width"]]) <= beam_gap + 0.005
+    assert coarse[COL["spacing_obliquity"]] == pytest.approx(fine[COL["spacing_obliquity"]], rel=0.2)
+
+
+def test_leg_centre_of_a_clean_arc_is_the_circle_centre_not_the_centroid():
+    pts = arc_facing_laser(center=(2.0, 0.5), radius=0.06, half_angle=1.3, n=12)
+    clusters = clusters_of(pts)
+    np.testing.assert_allclose(leg_centres(clusters)[0], [2.0, 0.5], atol=1e-9)
+    assert np.hypot(*(clusters.centroids()[0] - [2.0, 0.5])) > 0.04
+
+
+def test_leg_centre_of_a_three_point_cluster_is_the_centroid_pushed_along_the_ray():
+    # Too few points for a trusted fit: push by pi/4 * half the projected width (n points = n beams).
+    pts = np.array([[2.0, -0.04], [1.96, 0.0], [2.0, 0.04]])
+    centroid = pts.mean(axis=0)
+    dist = np.hypot(*centroid)
+    subtended = 2 * math.atan2(0.04, 2.0)
+    radius = 0.5 * dist * subtended * 3 / 2
+    expected = centroid + centroid / dist * (math.pi / 4) * radius
+    np.testing.assert_allclose(leg_centres(clusters_of(pts))[0], expected, atol=1e-12)
+
+
+def test_leg_centre_of_a_wall_is_pushed_at_most_by_the_largest_leg_radius():
+    y = np.linspace(-0.5, 0.5, 11)
+    wall = np.column_stack((np.full_like(y, 2.0), y))
+    centre = leg_centres(clusters_of(wall))[0]
+    np.testing.assert_allclose(centre, [2.0 + lf.CENTROID_DEPTH_FACTOR * lf.LEG_RADIUS_MAX, 0.0],
+                               atol=1e-9)
+
+
+@pytest.mark.parametrize("layout, noise, max_median", [({}, 0.005, 0.012), (LD19, 0.01, 0.02)],
+                         ids=["768-beam", "LD19"])
+def test_leg_centres_remove_the_centroid_bias_of_noisy_round_legs(layout, noise, max_median):
+    rng = np.random.default_rng(4)
+    centroid_err, centre_err = [], []
+    for _ in range(150):
+        d, bearing, r = rng.uniform(0.8, 3.0), rng.uniform(-1.5, 1.5), rng.uniform(0.05, 0.07)
+        truth = np.array([d * math.cos(bearing), d * math.sin(bearing)])
+        scan = render_synthetic_scan([(*truth, r)], noise_std=noise, rng=rng, **layout)
+        clusters = cluster_scan(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
+                                scan.range_max)
+        if clusters.n_clusters != 1:
+            continue
+        centroid_err.append(np.hypot(*(clusters.centroids()[0] - truth)))
+        centre_err.append(np.hypot(*(leg_centres(clusters)[0] - truth)))
+    assert len(centre_err) > 100
+    # The visible arc's centroid sits ~pi/4 r (4-5.5 cm) in front of the centre.
+    assert np.median(centroid_err) > 0.04
+    assert np.median(centre_err) < max_median
+    assert np.percentile(centre_err, 90) < 0.03
+
+
+def test_no_clusters_have_no_leg_centres():
+    assert leg_centres(ScanClusters.empty()).shape == (0, 2)
+
+
+def test_cluster_covariances_equal_numpy_cov_per_cluster():
+    rng = np.random.default_rng(8)
+    sets = [rng.normal([2.0, 0.0], 0.05, (6, 2)), rng.normal([1.0, 1.0], 0.02, (3, 2))]
+    cov = lf.cluster_covariances(clusters_of(*sets))
+    for c, pts in zip(cov, sets):
+        np.testing.assert_allclose(c, np.cov(pts, rowvar=False), atol=1e-15)
+    assert lf.cluster_covariances(ScanClusters.empty()).shape == (0, 2, 2)

@@ -54,3 +54,10 @@ def test_lone_legs_can_be_suppressed():
 
 def test_no_legs_no_people():
     assert pair_legs([], LegDetectorParams()) == []
+
+
+def test_mid_stride_legs_seventy_cm_apart_are_one_person_by_default():
+    # A walking person's legs are up to ~0.75 m apart mid-stride (social_sim gait at 1 m/s).
+    people = pair_legs([leg(2.0, -0.35), leg(2.0, 0.35)], LegDetectorParams())
+    assert len(people) == 1
+    np.testing.assert_allclose(people[0].position[:2], [2.0, 0.0])

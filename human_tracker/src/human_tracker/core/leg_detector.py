@@ -11,7 +11,8 @@ from typing import List, Optional
 import numpy as np
 
 from human_tracker.core.leg_classifier import LegClassifier
-from human_tracker.core.leg_features import FEATURE_NAMES, compute_features
+from human_tracker.core.leg_features import (FEATURE_NAMES, cluster_covariances, compute_features,
+                                             leg_centres)
 from human_tracker.core.leg_pairing import Leg, pair_legs
 from human_tracker.core.leg_params import LegDetectorParams
 from human_tracker.core.scan_clustering import (ScanClusters, cluster_scan, scan_geometry_problem,
@@ -109,16 +110,19 @@ class LegDetector:
         return probabilities
 
     def legs(self, clusters: ScanClusters, probabilities: np.ndarray) -> List[Leg]:
-        """Stage 4: clusters whose probability reaches the threshold, with centroid and spread."""
+        """Stage 4: clusters whose probability reaches the threshold, with leg centre and spread.
+
+        The position is :func:`~human_tracker.core.leg_features.leg_centres`' estimate of the leg
+        axis, not the centroid of the visible arc (which lies ~0.8 leg radii nearer the laser).
+        """
         with np.errstate(invalid="ignore"):
             chosen = np.flatnonzero(probabilities >= self.params.leg_probability_threshold)
-        centroids = clusters.centroids()
-        legs = []
-        for k in chosen:
-            pts = clusters.cluster_points(int(k))
-            legs.append(Leg(position=centroids[k], covariance=np.cov(pts, rowvar=False),
-                            probability=float(probabilities[k]), cluster_index=int(k)))
-        return legs
+        if chosen.size == 0:
+            return []
+        centres = leg_centres(clusters)[chosen]
+        covariances = cluster_covariances(clusters)[chosen]
+        return [Leg(position=centres[i], covariance=covariances[i], probability=float(probabilities[k]),
+                    cluster_index=int(k)) for i, k in enumerate(chosen)]
 
     def detect(self, scan: Scan) -> LegDetectionResult:
         """Run the whole pipeline on one scan.

@@ -6,9 +6,22 @@ with segment reductions over :class:`~human_tracker.core.scan_clustering.ScanClu
 from leg_tracker: the fitted circle radius is a real feature (leg_tracker writes 0), mean curvature
 is signed by the turning direction (convex towards the laser is positive), means over triples are
 true means, and the two background-dependent occlusion flags are left out.
+
+Three extra features do not depend on the scanner's angular resolution, so that one model serves the
+768-beam 0.35-degree lasers of the real training data and the 450-beam 0.8-degree LD19:
+``projected_width`` (range times the angle the cluster subtends), ``spacing_obliquity`` (mean point
+spacing over the spacing of beams hitting a surface square to the ray, i.e. 1 / cos of the incidence
+angle) and ``boundary_regularity_ratio`` (segment-length standard deviation over their mean). The point
+count, boundary length and regularity and ``distance_per_point`` scale with the beam density; they stay
+(the Arras set) because within one scanner they tell how reliable the shape features are.
+
+:func:`leg_centres` estimates where a leg's axis is: the cluster centroid lies on the visible arc's
+side, about pi/4 of the radius nearer the laser than the centre.
 """
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
 from typing import Tuple
 
 import numpy as np
@@ -32,10 +45,31 @@ FEATURE_NAMES: Tuple[str, ...] = (
     "inscribed_angle_std",       # rad, its standard deviation (0 on a circular arc)
     "distance",                  # m, range of the (x, y) median from the laser
     "distance_per_point",        # m, distance / n_points
+    "projected_width",           # m, distance * angle subtended by first and last point at the laser
+    "spacing_obliquity",         # 1, mean segment length / (distance * subtended angle / (n - 1))
+    "boundary_regularity_ratio",  # 1, boundary_regularity / mean segment length
 )
 
 #: Radius reported for (almost) collinear clusters, whose best-fit circle is unbounded (m).
 RADIUS_CAP = 10.0
+
+#: Largest ``spacing_obliquity`` reported (a surface almost along the ray; also guards against a
+#: zero subtended angle).
+OBLIQUITY_CAP = 50.0
+
+#: Radii (m) a human leg (or trouser leg) can have at LiDAR height; a fitted circle outside is not trusted.
+LEG_RADIUS_MIN = 0.025
+LEG_RADIUS_MAX = 0.12
+
+#: Largest RMS radial residual of a trusted circle fit, as a fraction of its radius.
+MAX_RELATIVE_FIT_RMS = 0.25
+
+#: A trusted fit needs this many points (fewer noisy points make the algebraic fit unstable).
+MIN_FIT_POINTS = 5
+
+#: Mean depth of the points of a beam-sampled visible half circle behind its front, over the radius:
+#: mean of sqrt(1 - u^2) for u uniform in [-1, 1].
+CENTROID_DEPTH_FACTOR = math.pi / 4.0
 
 _EPS = 1e-12
 
@@ -60,6 +94,112 @@ def _segment_median(values: np.ndarray, ids: np.ndarray, starts: np.ndarray,
     return 0.5 * (ordered[starts + (counts - 1) // 2] + ordered[starts + counts // 2])
 
 
+@dataclass(frozen=True)
+class _Moments:
+    """Per-cluster sums shared by the features and the circle fit (centred coordinates)."""
+
+    mean: np.ndarray       # (K, 2) m, centroid
+    centred: np.ndarray    # (M, 2) m, point minus its cluster's centroid
+    sxx: np.ndarray        # (K,) m^2
+    syy: np.ndarray
+    sxy: np.ndarray
+
+
+def _moments(clusters: ScanClusters) -> _Moments:
+    p, starts = clusters.points, clusters.starts
+    mean = np.add.reduceat(p, starts, axis=0) / clusters.counts[:, None].astype(float)
+    c = p - mean[clusters.cluster_ids]
+    return _Moments(mean, c, np.add.reduceat(c[:, 0] ** 2, starts), np.add.reduceat(c[:, 1] ** 2, starts),
+                    np.add.reduceat(c[:, 0] * c[:, 1], starts))
+
+
+@dataclass(frozen=True)
+class _CircleFit:
+    """Algebraic circle fit per cluster; ``offset`` is the centre relative to the centroid."""
+
+    offset: np.ndarray       # (K, 2) m
+    radius: np.ndarray       # (K,) m, uncapped (meaningless where degenerate)
+    sq_residual: np.ndarray  # (K,) m^2, sum of squared radial residuals
+    degenerate: np.ndarray   # (K,) bool, (almost) collinear points: no finite circle
+
+
+def _fit_circles(clusters: ScanClusters, m: _Moments) -> _CircleFit:
+    """Kasa fit in centred coordinates: |c - q|^2 = R^2 is linear in (q, e) with e = R^2 - |q|^2;
+    centring makes the normal equations block-diagonal, leaving a 2x2 solve per cluster."""
+    starts, ids, c = clusters.starts, clusters.cluster_ids, m.centred
+    z = c[:, 0] ** 2 + c[:, 1] ** 2
+    bx = 0.5 * np.add.reduceat(c[:, 0] * z, starts)
+    by = 0.5 * np.add.reduceat(c[:, 1] * z, starts)
+    det = m.sxx * m.syy - m.sxy ** 2
+    degenerate = det <= 1e-9 * np.maximum((m.sxx + m.syy) ** 2, _EPS)
+    safe_det = np.where(degenerate, 1.0, det)
+    qx = np.where(degenerate, 0.0, (m.syy * bx - m.sxy * by) / safe_det)
+    qy = np.where(degenerate, 0.0, (m.sxx * by - m.sxy * bx) / safe_det)
+    e = np.add.reduceat(z, starts) / clusters.counts.astype(float)
+    radius = np.sqrt(np.maximum(e + qx ** 2 + qy ** 2, 0.0))
+    resid = radius[ids] - np.hypot(c[:, 0] - qx[ids], c[:, 1] - qy[ids])
+    return _CircleFit(np.column_stack((qx, qy)), radius, np.add.reduceat(resid ** 2, starts), degenerate)
+
+
+def leg_centres(clusters: ScanClusters) -> np.ndarray:
+    """Estimated leg axis of every cluster, assuming it is the visible arc of a round leg.
+
+    The fitted circle's centre is used when the fit is trustworthy: at least
+    :data:`MIN_FIT_POINTS` points, radius in [:data:`LEG_RADIUS_MIN`, :data:`LEG_RADIUS_MAX`], RMS
+    residual at most :data:`MAX_RELATIVE_FIT_RMS` of the radius, and the centre beyond the centroid
+    as seen from the laser (a convex arc). Otherwise the centroid is pushed away from the laser along
+    its ray by :data:`CENTROID_DEPTH_FACTOR` times a radius estimated from the cluster's projected
+    width (half of it, n points counted as n beam spacings, clipped to the plausible leg radii):
+    the centroid of a beam-sampled half circle lies that far in front of the centre.
+
+    Parameters
+    ----------
+    clusters : ScanClusters
+        Clusters in the scan frame (m), at least 3 points each.
+
+    Returns
+    -------
+    np.ndarray, shape (K, 2)
+        m, scan frame.
+    """
+    if clusters.n_clusters == 0:
+        return np.zeros((0, 2))
+    m = _moments(clusters)
+    fit = _fit_circles(clusters, m)
+    dist = np.maximum(np.hypot(*m.mean.T), _EPS)
+    ray = m.mean / dist[:, None]
+    rms = np.sqrt(fit.sq_residual / clusters.counts)
+    depth = np.sum(fit.offset * ray, axis=1)
+    good = (~fit.degenerate & (clusters.counts >= MIN_FIT_POINTS)
+            & (fit.radius >= LEG_RADIUS_MIN) & (fit.radius <= LEG_RADIUS_MAX)
+            & (rms <= MAX_RELATIVE_FIT_RMS * fit.radius) & (depth > 0.0))
+    first = clusters.points[clusters.starts]
+    last = clusters.points[clusters.starts + clusters.counts - 1]
+    # Each point stands for one beam, so n points span n (not n - 1) beam spacings.
+    n = clusters.counts.astype(float)
+    half_width = 0.5 * dist * _subtended_angle(first, last) * n / np.maximum(n - 1.0, 1.0)
+    radius = np.clip(half_width, LEG_RADIUS_MIN, LEG_RADIUS_MAX)
+    pushed = m.mean + ray * (CENTROID_DEPTH_FACTOR * radius)[:, None]
+    return np.where(good[:, None], m.mean + fit.offset, pushed)
+
+
+def cluster_covariances(clusters: ScanClusters) -> np.ndarray:
+    """Sample covariance (K, 2, 2) of every cluster's points in m^2, scan frame (n - 1 normalised)."""
+    if clusters.n_clusters == 0:
+        return np.zeros((0, 2, 2))
+    m = _moments(clusters)
+    dof = np.maximum(clusters.counts - 1.0, 1.0)
+    return np.stack((np.column_stack((m.sxx, m.sxy)), np.column_stack((m.sxy, m.syy))),
+                    axis=1) / dof[:, None, None]
+
+
+def _subtended_angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Unsigned angle (rad) between the rays from the laser to points ``a`` and ``b`` (each (K, 2))."""
+    cross = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    dot = a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1]
+    return np.abs(np.arctan2(cross, dot))
+
+
 def compute_features(clusters: ScanClusters) -> np.ndarray:
     """Feature matrix of all clusters of a scan.
 
@@ -82,11 +222,8 @@ def compute_features(clusters: ScanClusters) -> np.ndarray:
     ids = clusters.cluster_ids
     nf = n.astype(float)
 
-    mean = np.add.reduceat(p, starts, axis=0) / nf[:, None]
-    c = p - mean[ids]
-    sxx = np.add.reduceat(c[:, 0] ** 2, starts)
-    syy = np.add.reduceat(c[:, 1] ** 2, starts)
-    sxy = np.add.reduceat(c[:, 0] * c[:, 1], starts)
+    m = _moments(clusters)
+    sxx, syy, sxy = m.sxx, m.syy, m.sxy
     std = np.sqrt((sxx + syy) / np.maximum(nf - 1.0, 1.0))
 
     median = np.column_stack((_segment_median(p[:, 0], ids, starts, n),
@@ -99,21 +236,9 @@ def compute_features(clusters: ScanClusters) -> np.ndarray:
     half_diff = 0.5 * (sxx - syy)
     linearity = np.maximum(0.5 * (sxx + syy) - np.sqrt(half_diff ** 2 + sxy ** 2), 0.0)
 
-    # Algebraic (Kasa) circle fit in centred coordinates: |c - q|^2 = R^2 is linear in (q, e) with
-    # e = R^2 - |q|^2; centring makes the normal equations block-diagonal, leaving a 2x2 solve.
-    z = c[:, 0] ** 2 + c[:, 1] ** 2
-    bx = 0.5 * np.add.reduceat(c[:, 0] * z, starts)
-    by = 0.5 * np.add.reduceat(c[:, 1] * z, starts)
-    det = sxx * syy - sxy ** 2
-    degenerate = det <= 1e-9 * np.maximum((sxx + syy) ** 2, _EPS)
-    safe_det = np.where(degenerate, 1.0, det)
-    qx = np.where(degenerate, 0.0, (syy * bx - sxy * by) / safe_det)
-    qy = np.where(degenerate, 0.0, (sxx * by - sxy * bx) / safe_det)
-    e = np.add.reduceat(z, starts) / nf
-    radius = np.sqrt(np.maximum(e + qx ** 2 + qy ** 2, 0.0))
-    resid = radius[ids] - np.hypot(c[:, 0] - qx[ids], c[:, 1] - qy[ids])
-    circularity = np.where(degenerate, linearity, np.add.reduceat(resid ** 2, starts))
-    radius = np.where(degenerate, RADIUS_CAP, np.minimum(radius, RADIUS_CAP))
+    fit = _fit_circles(clusters, m)
+    circularity = np.where(fit.degenerate, linearity, fit.sq_residual)
+    radius = np.where(fit.degenerate, RADIUS_CAP, np.minimum(fit.radius, RADIUS_CAP))
 
     # Polyline through consecutive points of the same cluster.
     seg_ok = ids[1:] == ids[:-1]
@@ -150,6 +275,14 @@ def compute_features(clusters: ScanClusters) -> np.ndarray:
 
     distance = np.hypot(median[:, 0], median[:, 1])
 
+    # Resolution-free variants: what the cluster spans, and its spacing relative to the beams'.
+    projected_width = distance * _subtended_angle(p[starts], p[ends])
+    beam_spacing = projected_width / n_seg
+    spacing_obliquity = seg_mean / np.maximum(beam_spacing, _EPS)
+    spacing_obliquity = np.minimum(spacing_obliquity, OBLIQUITY_CAP)
+    regularity_ratio = boundary_regularity / np.maximum(seg_mean, _EPS)
+
     return np.column_stack((nf, std, mad, width, linearity, circularity, radius, boundary_length,
                             boundary_regularity, mean_curvature, mean_angular_difference, iav,
-                            iav_std, distance, distance / nf))
+                            iav_std, distance, distance / nf, projected_width, spacing_obliquity,
+                            regularity_ratio))

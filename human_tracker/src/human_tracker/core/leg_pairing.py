@@ -1,6 +1,6 @@
 """Leg pairing: classified leg clusters -> person detections (ROS-free).
 
-Two legs whose centroids are within ``max_leg_pair_distance`` are one person at their midpoint; the
+Two legs whose centres are within ``max_leg_pair_distance`` are one person at their midpoint; the
 person's confidence ``1 - (1 - p1)(1 - p2)`` is higher than either leg's, because two independent
 leg-shaped clusters side by side are rarer in clutter than one. Pairs are formed greedily, closest
 first, so each leg belongs to at most one person. A leg without a partner (the other one occluded) is
@@ -25,7 +25,8 @@ class Leg:
     Attributes
     ----------
     position : np.ndarray, shape (2,)
-        Cluster centroid in metres, scan frame.
+        Estimated leg centre (axis) in metres, scan frame (see
+        :func:`~human_tracker.core.leg_features.leg_centres`).
     covariance : np.ndarray, shape (2, 2)
         Sample covariance of the cluster's points (their spread) in m^2, scan frame.
     probability : float
@@ -74,7 +75,7 @@ def pair_legs(legs: List[Leg], params: LegDetectorParams) -> List[Detection]:
             continue
         used[i] = used[j] = True
         a, b = legs[i], legs[j]
-        # Midpoint of two independent centroid estimates: Var = (C1 + C2) / 4.
+        # Midpoint of two independent centre estimates: Var = (C1 + C2) / 4.
         cov = 0.25 * (a.covariance + b.covariance) + floor
         conf = 1.0 - (1.0 - a.probability) * (1.0 - b.probability)
         mid = 0.5 * (a.position + b.position)

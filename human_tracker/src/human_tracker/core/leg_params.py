@@ -22,7 +22,7 @@ class LegDetectorParams:
     leg_probability_threshold : float
         A cluster is a leg when the classifier's probability is at least this.
     max_leg_pair_distance : float
-        m; two legs whose centroids are at most this far apart form one person.
+        m; two legs whose centres are at most this far apart form one person.
     lone_leg_confidence_scale : float
         A person seen as a single leg gets confidence = leg probability * this.
     publish_lone_legs : bool
@@ -41,7 +41,7 @@ class LegDetectorParams:
     min_points_per_cluster: int = 3
     max_detect_distance: float = 8.0
     leg_probability_threshold: float = 0.7
-    max_leg_pair_distance: float = 0.6
+    max_leg_pair_distance: float = 0.8
     lone_leg_confidence_scale: float = 0.5
     publish_lone_legs: bool = True
     position_std_floor: float = 0.05

@@ -8,14 +8,23 @@ clusters of the i-th ``/training_scan``; a cluster (Euclidean gap clustering, >=
 centroid lies within ``match_tolerance`` of a label is a positive. Unmatched clusters of the positive
 bags are left out (the labels only promise which clusters are legs, not that all legs are labelled).
 Every cluster of ``negative_2.bag`` (an empty room) is a negative.
+
+Simulated scans come from social_sim (optional; imported inside the functions that need it) through
+``social_sim.core.training_data.leg_training_samples``, which gives the true leg circles with every
+scan. A simulated cluster is a leg when at least :data:`SIM_MIN_LEG_FRACTION` of its points lie on the
+circle of one single leg (within ``on_leg_tolerance``), not a leg when at most
+:data:`SIM_MAX_LEG_FRACTION` of its points lie on any leg, and left out otherwise (two legs merged
+into one cluster, a leg touching a chair).
 """
 from __future__ import annotations
 
+import dataclasses
+import importlib.util
 import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, Iterator, List, Optional, Sequence, Tuple
+from typing import Callable, Iterable, Iterator, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -201,6 +210,211 @@ def build_dataset(items: Iterable[LabelledScan], test_fraction: float = 0.2, gap
                               np.zeros(0, dtype=str), np.zeros(0, dtype=bool))
     return ClusterDataset(np.vstack(feats), np.concatenate(labels), np.array(seqs),
                           np.array(held, dtype=bool))
+
+
+#: LiDAR layouts of the simulated scans: name -> (field of view rad, beams). "ld19" is social_sim's
+#: default LDROBOT LD19 (0.8 deg); "768x270" is the real training data's laser (0.35 deg).
+SIM_LIDARS = {"ld19": (2.0 * math.pi, 450), "768x270": (4.712389, 768)}
+
+#: A simulated cluster is a leg when at least this fraction of its points lie on one leg's circle.
+SIM_MIN_LEG_FRACTION = 0.8
+#: ... and certainly not a leg when at most this fraction of its points lie on any leg.
+SIM_MAX_LEG_FRACTION = 0.2
+
+
+def social_sim_available() -> bool:
+    """Whether the optional ``social_sim`` package can be imported."""
+    return importlib.util.find_spec("social_sim") is not None
+
+
+def social_sim_worlds_dir() -> Path:
+    """``social_sim/worlds`` of the importable social_sim package (raises ImportError without it)."""
+    import social_sim  # noqa: PLC0415 - optional dependency
+
+    return Path(social_sim.__file__).resolve().parents[2] / "worlds"
+
+
+@dataclass(frozen=True)
+class SimRun:
+    """One simulated recording.
+
+    Attributes
+    ----------
+    world : str
+        Scenario file in ``social_sim/worlds`` (e.g. ``"leg_training_clutter.yaml"``).
+    seed : int
+        Overrides the scenario's seed (people's gait, start jitter, sensor noise).
+    lidar : str
+        Key of :data:`SIM_LIDARS`.
+    drive : bool
+        The robot drives a circle (0.4 m/s, turning left on even seeds, right on odd ones) instead of
+        standing at its start.
+    duration : float
+        Simulated seconds.
+    """
+
+    world: str
+    seed: int
+    lidar: str = "ld19"
+    drive: bool = False
+    duration: float = 20.0
+
+    @property
+    def name(self) -> str:
+        """Sequence name, e.g. ``social_sim:crowd_hall:ld19:standing:seed3``."""
+        motion = "driving" if self.drive else "standing"
+        return f"social_sim:{Path(self.world).stem}:{self.lidar}:{motion}:seed{self.seed}"
+
+
+@dataclass(frozen=True)
+class SimScan:
+    """One simulated scan with the true legs.
+
+    Attributes
+    ----------
+    scan : Scan
+        Laser frame.
+    legs : np.ndarray, shape (K, 2)
+        True leg centres, m, laser frame (all people, visible or not).
+    leg_radius : np.ndarray, shape (K,)
+        m.
+    visible : np.ndarray, shape (K,), bool
+        Some beam hits the leg.
+    person_ids : np.ndarray, shape (K,)
+        Owner of each leg.
+    sequence : str
+        :attr:`SimRun.name`.
+    """
+
+    scan: Scan
+    legs: np.ndarray
+    leg_radius: np.ndarray
+    visible: np.ndarray
+    person_ids: np.ndarray
+    sequence: str
+
+
+def circle_controller(turn_left: bool) -> Callable:
+    """social_sim controller: drive a 1.1 m-radius circle at 0.4 m/s (social_sim stops the robot at
+    contact, so a blocked robot simply stands)."""
+    w = 0.35 if turn_left else -0.35
+    return lambda sim: (0.4, w)
+
+
+def load_sim_scenario(world: str, lidar: str = "ld19"):
+    """social_sim scenario ``world`` (file name in its worlds directory or a path) with the LiDAR
+    layout ``lidar`` (key of :data:`SIM_LIDARS`); the other LiDAR parameters stay the scenario's."""
+    from social_sim.core.scenario import load_scenario  # noqa: PLC0415 - optional dependency
+
+    path = Path(world)
+    if not path.is_file():
+        path = social_sim_worlds_dir() / world
+    scenario = load_scenario(path)
+    fov, beams = SIM_LIDARS[lidar]
+    return dataclasses.replace(scenario, lidar=dataclasses.replace(scenario.lidar, fov=fov,
+                                                                   num_beams=beams))
+
+
+def iter_sim_scans(run: SimRun, stride: int = 1, scenario=None,
+                   controller: Optional[Callable] = None) -> Iterator[SimScan]:
+    """Scans of one simulated recording (every ``stride``-th), with their true legs.
+
+    ``scenario`` replaces the one :func:`load_sim_scenario` would load for ``run`` (e.g. a scenario
+    with another robot start; its LiDAR layout is used as it is), and ``controller`` (a social_sim
+    controller) replaces the one ``run.drive`` selects.
+    """
+    from social_sim.core.training_data import leg_training_samples  # noqa: PLC0415 - optional
+
+    scenario = load_sim_scenario(run.world, run.lidar) if scenario is None else scenario
+    lidar = scenario.lidar
+    if controller is None and run.drive:
+        controller = circle_controller(run.seed % 2 == 0)
+    samples = leg_training_samples(scenario, duration=run.duration, seed=run.seed, controller=controller)
+    for i, sample in enumerate(samples):
+        if i % stride:
+            continue
+        n = sample.ranges.size
+        scan = Scan(np.asarray(sample.ranges, dtype=float), sample.angle_min,
+                    sample.angle_min + sample.angle_increment * (n - 1), sample.angle_increment,
+                    lidar.range_min, lidar.range_max)
+        yield SimScan(scan, np.asarray(sample.legs, float).reshape(-1, 2),
+                      np.asarray(sample.leg_radius, float), np.asarray(sample.visible, bool),
+                      np.asarray(sample.person_ids), run.name)
+
+
+def label_sim_clusters(item: SimScan, gap: float = 0.13, min_points: int = 3,
+                       on_leg_tolerance: float = 0.03) -> Tuple[np.ndarray, np.ndarray, ScanClusters,
+                                                                np.ndarray]:
+    """Features and labels of the unambiguous clusters of one simulated scan.
+
+    Parameters
+    ----------
+    item : SimScan
+    gap, min_points : float, int
+        Clustering (m, points).
+    on_leg_tolerance : float
+        m; a point is on a leg when its distance to the leg's circle is at most this.
+
+    Returns
+    -------
+    features : np.ndarray, shape (k, len(FEATURE_NAMES))
+    labels : np.ndarray, shape (k,), int
+        1 = leg (>= :data:`SIM_MIN_LEG_FRACTION` of the points on one leg), 0 = not a leg
+        (<= :data:`SIM_MAX_LEG_FRACTION` on legs); the ambiguous clusters in between are left out.
+    clusters : ScanClusters
+        All clusters of the scan.
+    kept : np.ndarray, shape (k,)
+        Index into ``clusters`` of each returned row.
+    """
+    s = item.scan
+    clusters = cluster_scan(s.ranges, s.angle_min, s.angle_increment, s.range_min, s.range_max,
+                            gap=gap, min_points=min_points)
+    nc = clusters.n_clusters
+    if nc == 0:
+        return np.zeros((0, len(FEATURE_NAMES))), np.zeros(0, dtype=int), clusters, np.zeros(0, int)
+    ids = clusters.cluster_ids
+    counts = clusters.counts.astype(float)
+    if item.legs.shape[0]:
+        off = np.abs(np.linalg.norm(clusters.points[:, None, :] - item.legs[None, :, :], axis=2)
+                     - item.leg_radius[None, :])
+        nearest = np.argmin(off, axis=1)
+        on_leg = off[np.arange(off.shape[0]), nearest] <= on_leg_tolerance
+        per_leg = np.bincount(ids[on_leg] * item.legs.shape[0] + nearest[on_leg],
+                              minlength=nc * item.legs.shape[0]).reshape(nc, -1)
+        any_fraction = per_leg.sum(axis=1) / counts
+        one_fraction = per_leg.max(axis=1) / counts
+    else:
+        any_fraction = one_fraction = np.zeros(nc)
+    positive = one_fraction >= SIM_MIN_LEG_FRACTION
+    negative = any_fraction <= SIM_MAX_LEG_FRACTION
+    kept = np.flatnonzero(positive | negative)
+    features = compute_features(clusters)[kept]
+    return features, positive[kept].astype(int), clusters, kept
+
+
+def build_sim_dataset(runs: Iterable[SimRun], held_out: bool, stride: int = 1, gap: float = 0.13,
+                      min_points: int = 3, on_leg_tolerance: float = 0.03,
+                      progress: Optional[Callable[[Iterable], Iterable]] = None) -> ClusterDataset:
+    """Labelled clusters of simulated recordings (see :func:`label_sim_clusters`), every cluster
+    marked ``held_out``; ``progress`` wraps the scan iterator (e.g. tqdm)."""
+    def scans() -> Iterator[SimScan]:
+        for run in runs:
+            yield from iter_sim_scans(run, stride)
+
+    items = scans() if progress is None else progress(scans())
+    feats: List[np.ndarray] = []
+    labels: List[np.ndarray] = []
+    seqs: List[str] = []
+    for item in items:
+        f, y, _, _ = label_sim_clusters(item, gap, min_points, on_leg_tolerance)
+        feats.append(f)
+        labels.append(y)
+        seqs.extend([item.sequence] * y.size)
+    if not feats:
+        return ClusterDataset(np.zeros((0, len(FEATURE_NAMES))), np.zeros(0, dtype=int),
+                              np.zeros(0, dtype=str), np.zeros(0, dtype=bool))
+    y = np.concatenate(labels)
+    return ClusterDataset(np.vstack(feats), y, np.array(seqs), np.full(y.size, held_out))
 
 
 def render_synthetic_scan(circles: Sequence[Tuple[float, float, float]] = (),
