@@ -21,6 +21,12 @@ controller_patience: 5.0
 planner_patience: 5.0
 # Publish ~candidate_trajectories (only when someone subscribes). bool, default true.
 publish_candidates: true
+# human_tracker/People topic (resolved in the node's namespace) whose people the DWA predicts with
+# constant velocity; use the same topic as the local costmap's social layer. default "people".
+people_topic: people
+# People whose message stamp is older than this (or in the future by more) are not predicted. s, > 0,
+# default 1.0.
+people_timeout: 1.0
 
 # --- DWA local planner (same keys as the nav_core plugin dwa_social/DWASocialPlannerROS) -------------
 DWASocialPlannerROS:
@@ -83,6 +89,20 @@ DWASocialPlannerROS:
   oscillation_reset_angle: 0.2
   # NO_INFORMATION cells and poses off the local costmap stop a trajectory. bool, default true.
   unknown_is_lethal: true
+  # zeta: predicted social cost: every tracked person advanced (constant velocity) to the time of each
+  # rollout pose, its personal-space cost there (the social layer's model and parameters, read from the
+  # local costmap's social layer) x dt, summed; subtracted. Also rejects trajectories that come within
+  # body_radius + predicted_social_margin of a predicted person. >= 0 (0 = off, no rejection either),
+  # default 8.0. Live-tunable.
+  predicted_social_weight: 8.0
+  # People are extrapolated at most this long after their stamp (age + rollout time); later poses are not
+  # scored by the predicted social critic. s, (0, 60], default 3.0.
+  prediction_horizon: 3.0
+  # Clearance added to the person's body_radius (and the robot's circumscribed radius) below which a
+  # trajectory is rejected by predicted_social. m, >= 0, default 0.1.
+  predicted_social_margin: 0.1
+  # Predicted social term normalised by max(largest among candidates, this). cost*s, >= 0, default 150.
+  predicted_social_norm_floor: 150.0
 
 # --- global planner (A* over the global costmap) ---------------------------------------------------------
 global_planner:

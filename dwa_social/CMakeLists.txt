@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp actionlib move_base_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs std_msgs
-  tf2 tf2_ros tf2_geometry_msgs dynamic_reconfigure social_layer)
+  tf2 tf2_ros tf2_geometry_msgs dynamic_reconfigure social_layer human_tracker)
 
 generate_dynamic_reconfigure_options(cfg/DWASocial.cfg)
 
@@ -18,7 +18,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES dwa_social_core
   CATKIN_DEPENDS roscpp actionlib move_base_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs std_msgs
-                 tf2 tf2_ros tf2_geometry_msgs dynamic_reconfigure social_layer)
+                 tf2 tf2_ros tf2_geometry_msgs dynamic_reconfigure social_layer human_tracker)
 
 # --- core: the DWA, critics and the global planner, no ROS (social_layer_core for grids/footprints) ----
 file(GLOB DWA_SOCIAL_CORE_SRC CONFIGURE_DEPENDS src/core/*.cpp src/critics/*.cpp)

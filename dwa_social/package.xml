@@ -26,6 +26,7 @@
   <depend>tf2_geometry_msgs</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>social_layer</depend>
+  <depend>human_tracker</depend>
   <!-- The nav_core adapter: only where the navigation stack exists (ROS Noetic/Melodic robots);
        Debian's ROS 1 (ROS_DISTRO=Debian) has no nav_core or costmap_2d. -->
   <depend condition="$ROS_DISTRO != Debian">nav_core</depend>

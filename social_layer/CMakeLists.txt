@@ -38,16 +38,16 @@ set_target_properties(social_layer_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 include_directories(include ${catkin_INCLUDE_DIRS})
 add_library(social_layer_ros
   src/ros/costmap_host.cpp
-  src/ros/parameters.cpp)
+  src/ros/parameters.cpp
+  src/ros/people_conversion.cpp)
 target_link_libraries(social_layer_ros social_layer_core ${catkin_LIBRARIES})
-add_dependencies(social_layer_ros ${catkin_EXPORTED_TARGETS})
+add_dependencies(social_layer_ros ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 add_library(social_layer_plugins
   src/ros/static_layer_plugin.cpp
   src/ros/obstacle_layer_plugin.cpp
   src/ros/inflation_layer_plugin.cpp
-  src/ros/social_layer_plugin.cpp
-  src/ros/people_conversion.cpp)
+  src/ros/social_layer_plugin.cpp)
 target_link_libraries(social_layer_plugins social_layer_ros social_layer_core ${catkin_LIBRARIES})
 add_dependencies(social_layer_plugins ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
@@ -58,9 +58,9 @@ target_link_libraries(costmap_node social_layer_ros ${catkin_LIBRARIES})
 find_package(costmap_2d QUIET)
 if(costmap_2d_FOUND)
   message(STATUS "social_layer: costmap_2d found, building the costmap_2d::Layer adapter")
-  add_library(social_layer_costmap_2d src/ros/costmap_2d_social_layer.cpp src/ros/people_conversion.cpp)
+  add_library(social_layer_costmap_2d src/ros/costmap_2d_social_layer.cpp)
   target_include_directories(social_layer_costmap_2d PRIVATE ${costmap_2d_INCLUDE_DIRS})
-  target_link_libraries(social_layer_costmap_2d social_layer_core ${costmap_2d_LIBRARIES} ${catkin_LIBRARIES})
+  target_link_libraries(social_layer_costmap_2d social_layer_ros social_layer_core ${costmap_2d_LIBRARIES} ${catkin_LIBRARIES})
   add_dependencies(social_layer_costmap_2d ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
   install(TARGETS social_layer_costmap_2d
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -1,6 +1,7 @@
 // Benchmark of one DWA control cycle (dynamic window, rollouts, footprint/clearance/social evaluation,
 // critics, normalisation) on a 6 x 6 m @ 0.05 m layered costmap with boxes and 5 people (2 standing,
-// 3 walking), for (a) 20 v x 40 w samples with a 1.7 s horizon and (b) the default parameters.
+// 3 walking), for (a) 20 v x 40 w samples with a 1.7 s horizon and (b) the default parameters; (c) and
+// (d) also hand the same 5 people to the predictive social critic (age 0.1 s).
 // Prints a markdown table: median and p95 ms per cycle, trajectories scored per second (one core).
 #include <algorithm>
 #include <chrono>
@@ -41,9 +42,13 @@ double percentile(std::vector<double> v, double q)
 }
 
 Row run(const std::string& name, const dwa_social::core::PlannerParams& params, const sl::Costmap& costmap,
-        const dwa_social::core::Path2& plan, int cycles)
+        const dwa_social::core::Path2& plan, int cycles, const std::vector<sl::PersonState>& predicted = {})
 {
   dwa_social::core::Planner planner(params);
+  std::vector<dwa_social::core::PredictedPerson> people;
+  for (const auto& p : predicted)
+    people.push_back(dwa_social::core::PredictedPerson{ p, 0.1 });
+  planner.setPeople(people);
   planner.setFootprint(sl::makeCircularFootprint(0.2));
   planner.setGoal(Pose2{ 5.5, 5.0, 0.0 });
   planner.setPlan(plan);
@@ -82,7 +87,8 @@ int main(int argc, char** argv)
     {
       std::printf("usage: bench_dwa [--cycles N]\n\n"
                   "Median and p95 ms per DWA control cycle on a 6x6 m @ 0.05 m costmap with boxes and 5 people,\n"
-                  "(a) 20 v x 40 w samples, 1.7 s horizon, (b) default parameters; markdown table on stdout.\n"
+                  "(a) 20 v x 40 w samples, 1.7 s horizon, (b) default parameters, (c)/(d) the same with the\n"
+                  "5 people also given to the predictive social critic; markdown table on stdout.\n"
                   "  --cycles N   timed cycles per configuration (default 400)\n");
       return 0;
     }
@@ -119,10 +125,12 @@ int main(int argc, char** argv)
   layered.addLayer(social);
   layered.addLayer(std::make_shared<sl::InflationLayer>(sl::InflationLayerParams{}));
   layered.setFootprint(sl::makeCircularFootprint(0.2));
-  social->setPeople({ sl::PersonState{ 1.8, 2.6, 0.0, 0.0 }, sl::PersonState{ 4.8, 1.5, 0.0, 0.0 },
-                      sl::PersonState{ 3.0, 1.8, 0.5, 0.3 }, sl::PersonState{ 2.5, 4.5, -0.6, 0.0 },
-                      sl::PersonState{ 5.0, 4.2, 0.0, -0.8 } },
-                    now);
+  const std::vector<sl::PersonState> people = { sl::PersonState{ 1.8, 2.6, 0.0, 0.0 },
+                                                sl::PersonState{ 4.8, 1.5, 0.0, 0.0 },
+                                                sl::PersonState{ 3.0, 1.8, 0.5, 0.3 },
+                                                sl::PersonState{ 2.5, 4.5, -0.6, 0.0 },
+                                                sl::PersonState{ 5.0, 4.2, 0.0, -0.8 } };
+  social->setPeople(people, now);
   layered.updateMap(3.0, 3.0, 0.0);
   dwa_social::core::GlobalPlanner gp(dwa_social::core::GlobalPlannerParams{});
   const auto plan = gp.makePlan(layered.costmap().view(), 1.0, 1.0, 5.5, 5.0);
@@ -140,6 +148,8 @@ int main(int argc, char** argv)
   std::vector<Row> rows;
   rows.push_back(run("(a) 20 v x 40 w, 1.7 s", dense, layered.costmap(), plan.path, cycles));
   rows.push_back(run("(b) defaults (6 x 20, 1.7 s)", defaults, layered.costmap(), plan.path, cycles));
+  rows.push_back(run("(c) as (a) + 5 predicted people", dense, layered.costmap(), plan.path, cycles, people));
+  rows.push_back(run("(d) as (b) + 5 predicted people", defaults, layered.costmap(), plan.path, cycles, people));
 
   std::printf("| configuration | trajectories/cycle | median ms/cycle | p95 ms/cycle | trajectories/s |\n");
   std::printf("|---|---|---|---|---|\n");

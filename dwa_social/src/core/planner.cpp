@@ -11,6 +11,7 @@
 #include "dwa_social/critics/heading.h"
 #include "dwa_social/critics/oscillation.h"
 #include "dwa_social/critics/path_alignment.h"
+#include "dwa_social/critics/predicted_social.h"
 #include "dwa_social/critics/social_cost.h"
 #include "dwa_social/critics/velocity.h"
 #include "social_layer/core/cost_values.h"
@@ -90,6 +91,8 @@ void Planner::buildCritics()
   scorer_.addCritic(std::make_unique<critics::VelocityCritic>(w.velocity));
   scorer_.addCritic(std::make_unique<critics::SocialCostCritic>(w.social, params_.social_norm_floor));
   scorer_.addCritic(std::make_unique<critics::PathAlignmentCritic>(w.path, params_.path_norm_floor));
+  // Last, so the rows of the older critics (and ~critic_scores) keep their order.
+  scorer_.addCritic(std::make_unique<critics::PredictedSocialCritic>(w.predicted_social, params_.prediction));
 }
 
 void Planner::setParams(const PlannerParams& params)
@@ -107,7 +110,26 @@ void Planner::setParams(const PlannerParams& params)
   static_cast<critics::PathAlignmentCritic*>(scorer_.find("path"))->setNormalisationFloor(params_.path_norm_floor);
   static_cast<critics::OscillationCritic*>(scorer_.find("oscillation"))
       ->setResets(params_.oscillation_reset_dist, params_.oscillation_reset_angle);
+  scorer_.find("predicted_social")->setWeight(params_.weights.predicted_social);
+  static_cast<critics::PredictedSocialCritic*>(scorer_.find("predicted_social"))->setParams(params_.prediction);
   view_.setOptions(params_.unknown_is_lethal, params_.clearance_max);
+}
+
+PeopleInput Planner::setPeople(const std::vector<PredictedPerson>& people)
+{
+  PeopleInput in;
+  people_.clear();
+  for (const PredictedPerson& p : people)
+  {
+    if (!p.state.finite() || !std::isfinite(p.age))
+    {
+      ++in.skipped_non_finite;
+      continue;
+    }
+    people_.push_back(PredictedPerson{ p.state, std::max(0.0, p.age) });
+  }
+  in.accepted = people_.size();
+  return in;
 }
 
 void Planner::setGoal(const Pose2& goal)
@@ -249,6 +271,7 @@ PlanResult Planner::computeVelocityCommands(const Pose2& robot, double v, double
   ctx.goal = goal_;
   ctx.view = &view_;
   ctx.limits = &params_.limits;
+  ctx.people = &people_;
   scorer_.prepare(ctx);
 
   std::size_t i = 0;

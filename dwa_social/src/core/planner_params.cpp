@@ -21,6 +21,7 @@ void PlannerParams::validate() const
   requireParam(weights.velocity >= 0.0, "velocity_weight", weights.velocity, ">= 0");
   requireParam(weights.social >= 0.0, "social_weight", weights.social, ">= 0");
   requireParam(weights.path >= 0.0, "path_weight", weights.path, ">= 0");
+  requireParam(weights.predicted_social >= 0.0, "predicted_social_weight", weights.predicted_social, ">= 0");
   requireParam(goal.xy_goal_tolerance > 0.0, "xy_goal_tolerance", goal.xy_goal_tolerance, "> 0 (m)");
   requireParam(goal.yaw_goal_tolerance > 0.0 && goal.yaw_goal_tolerance <= M_PI, "yaw_goal_tolerance",
                goal.yaw_goal_tolerance, "in (0, pi] (rad)");
@@ -31,6 +32,7 @@ void PlannerParams::validate() const
   requireParam(path_norm_floor >= 0.0, "path_norm_floor", path_norm_floor, ">= 0 (m)");
   requireParam(oscillation_reset_dist > 0.0, "oscillation_reset_dist", oscillation_reset_dist, "> 0 (m)");
   requireParam(oscillation_reset_angle > 0.0, "oscillation_reset_angle", oscillation_reset_angle, "> 0 (rad)");
+  prediction.validate();
 }
 
 }  // namespace core

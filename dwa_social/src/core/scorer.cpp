@@ -68,7 +68,7 @@ void Scorer::scoreCandidate(std::size_t i, const Trajectory& traj, const Footpri
     const CriticScore s = critics_[c]->score(traj, stats);
     if (!s.ok)
     {
-      table.reject(i, Rejection{ critics_[c]->name().c_str(), s.reason, 0.0 });
+      table.reject(i, Rejection{ critics_[c]->name().c_str(), s.reason, s.detail });
       return;
     }
     table.raw(i, c) = s.raw;

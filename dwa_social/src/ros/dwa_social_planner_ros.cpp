@@ -64,6 +64,7 @@ void DWASocialPlannerROS::reconfigure(dwa_social::DWASocialConfig& c, uint32_t)
   p.weights.velocity = c.velocity_weight;
   p.weights.social = c.social_weight;
   p.weights.path = c.path_weight;
+  p.weights.predicted_social = c.predicted_social_weight;
   p.limits.max_vel_x = c.max_vel_x;
   p.limits.max_vel_theta = c.max_vel_theta;
   p.rollout.sim_time = c.sim_time;

@@ -10,6 +10,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "dwa_social/ros/visualization.h"
+#include "social_layer/ros/people_conversion.h"
 
 namespace dwa_social
 {
@@ -25,6 +26,31 @@ bool finiteQuaternion(const geometry_msgs::Quaternion& q)
   const double n = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
   return std::isfinite(n) && std::fabs(n - 1.0) < 1e-2;
 }
+
+// The personal-space model of the prediction: the local costmap's social layer parameters (its plugin
+// of type social_layer::SocialLayer, the same YAML keys), or the model's defaults when it has none.
+social_layer::core::PersonalSpaceParams predictionPersonalSpace(const ros::NodeHandle& local_costmap_nh)
+{
+  XmlRpc::XmlRpcValue plugins;
+  if (local_costmap_nh.getParam("plugins", plugins) && plugins.getType() == XmlRpc::XmlRpcValue::TypeArray)
+    for (int i = 0; i < plugins.size(); ++i)
+    {
+      XmlRpc::XmlRpcValue& pl = plugins[i];
+      if (pl.getType() == XmlRpc::XmlRpcValue::TypeStruct && pl.hasMember("type") && pl.hasMember("name") &&
+          pl["type"].getType() == XmlRpc::XmlRpcValue::TypeString &&
+          pl["name"].getType() == XmlRpc::XmlRpcValue::TypeString &&
+          static_cast<std::string>(pl["type"]) == "social_layer::SocialLayer")
+      {
+        const ros::NodeHandle layer_nh(local_costmap_nh, static_cast<std::string>(pl["name"]));
+        ROS_INFO("navigator: people prediction uses the personal-space parameters of '%s'",
+                 layer_nh.getNamespace().c_str());
+        return social_layer::loadSocialLayerParams(layer_nh).personal_space;
+      }
+    }
+  ROS_WARN("navigator: the local costmap has no social_layer::SocialLayer; the people prediction uses the default "
+           "personal-space parameters");
+  return social_layer::core::PersonalSpaceParams{};
+}
 }  // namespace
 
 Navigator::Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
@@ -32,8 +58,9 @@ Navigator::Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
 {
   params_ = ros_glue::loadNavigatorParams(pnh_);
   const double period = 1.0 / params_.controller_frequency;
-  planner_ = std::make_unique<core::Planner>(
-      ros_glue::loadPlannerParams(ros::NodeHandle(pnh_, "DWASocialPlannerROS"), period));
+  core::PlannerParams planner_params = ros_glue::loadPlannerParams(ros::NodeHandle(pnh_, "DWASocialPlannerROS"), period);
+  planner_params.prediction.personal_space = predictionPersonalSpace(ros::NodeHandle(pnh_, "local_costmap"));
+  planner_ = std::make_unique<core::Planner>(planner_params);
   global_planner_ =
       std::make_unique<core::GlobalPlanner>(ros_glue::loadGlobalPlannerParams(ros::NodeHandle(pnh_, "global_planner")));
   global_costmap_ = std::make_unique<social_layer::CostmapHost>("global_costmap", ros::NodeHandle(pnh_, "global_costmap"), tf_);
@@ -49,6 +76,7 @@ Navigator::Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
   odom_sub_ = nh_.subscribe("odom", 10, &Navigator::odomCallback, this);
   scan_sub_ = nh_.subscribe("scan", 10, &Navigator::scanCallback, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &Navigator::simpleGoal, this);
+  people_sub_ = nh_.subscribe(params_.people_topic, 5, &Navigator::peopleCallback, this);
 
   reconfigure_ = std::make_unique<dynamic_reconfigure::Server<dwa_social::DWASocialConfig>>(
       ros::NodeHandle(pnh_, "DWASocialPlannerROS"));
@@ -82,6 +110,7 @@ void Navigator::reconfigure(dwa_social::DWASocialConfig& c, uint32_t)
   p.weights.velocity = c.velocity_weight;
   p.weights.social = c.social_weight;
   p.weights.path = c.path_weight;
+  p.weights.predicted_social = c.predicted_social_weight;
   p.limits.max_vel_x = c.max_vel_x;
   p.limits.max_vel_theta = c.max_vel_theta;
   p.rollout.sim_time = c.sim_time;
@@ -117,6 +146,56 @@ void Navigator::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   std::lock_guard<std::mutex> lock(state_mutex_);
   scan_stamp_ = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
   have_scan_ = true;
+}
+
+void Navigator::peopleCallback(const human_tracker::People::ConstPtr& msg)
+{
+  const std::string& local_frame = local_costmap_->globalFrame();
+  const ros::Time stamp = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
+  const std::string frame = msg->header.frame_id.empty() ? local_frame : msg->header.frame_id;
+  geometry_msgs::TransformStamped t;
+  try
+  {
+    t = tf_.lookupTransform(local_frame, frame, stamp, ros::Duration(0.05));
+  }
+  catch (const tf2::TransformException& e)
+  {
+    try
+    {
+      t = tf_.lookupTransform(local_frame, frame, ros::Time(0));
+      ROS_WARN_THROTTLE(2.0, "navigator: people: no transform '%s' -> '%s' at the message stamp (%s); using the latest",
+                        frame.c_str(), local_frame.c_str(), e.what());
+    }
+    catch (const tf2::TransformException& e2)
+    {
+      ROS_WARN_THROTTLE(2.0, "navigator: people ignored, no transform '%s' -> '%s': %s", frame.c_str(),
+                        local_frame.c_str(), e2.what());
+      return;
+    }
+  }
+  std::vector<social_layer::core::PersonState> people = social_layer::toPersonStates(*msg, t);
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  people_ = std::move(people);
+  people_stamp_ = stamp;
+}
+
+std::vector<core::PredictedPerson> Navigator::peopleAt(const ros::Time& now) const
+{
+  std::vector<core::PredictedPerson> out;
+  std::lock_guard<std::mutex> lock(state_mutex_);
+  if (people_.empty())
+    return out;
+  const double age = (now - people_stamp_).toSec();
+  if (age > params_.people_timeout || age < -params_.people_timeout)
+  {
+    ROS_WARN_THROTTLE(5.0, "navigator: people are %.2f s old (people_timeout %.2f s), not predicted", age,
+                      params_.people_timeout);
+    return out;
+  }
+  out.reserve(people_.size());
+  for (const auto& p : people_)
+    out.push_back(core::PredictedPerson{ p, age });
+  return out;
 }
 
 void Navigator::simpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg)
@@ -275,7 +354,12 @@ core::PlanResult Navigator::controlOnce(bool first_cycle)
     v = odom_v_;
     w = odom_w_;
   }
+  const std::vector<core::PredictedPerson> people = peopleAt(ros::Time::now());
   std::lock_guard<std::mutex> planner_lock(planner_mutex_);
+  const core::PeopleInput people_in = planner_->setPeople(people);
+  if (people_in.skipped_non_finite > 0)
+    ROS_WARN_THROTTLE(2.0, "navigator: %zu people with non-finite position or velocity not predicted",
+                      people_in.skipped_non_finite);
   if (first_cycle)
     planner_->setGoal(goal_local);
   else

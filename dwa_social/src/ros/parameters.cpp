@@ -16,7 +16,8 @@ const std::set<std::string>& plannerKeys()
     "sim_time", "sim_granularity", "angular_sim_granularity", "vx_samples", "vth_samples", "heading_weight",
     "clearance_weight", "velocity_weight", "social_weight", "path_weight", "xy_goal_tolerance", "yaw_goal_tolerance",
     "latch_xy_goal_tolerance", "rotate_gain", "clearance_max", "carrot_distance", "social_norm_floor",
-    "path_norm_floor", "oscillation_reset_dist", "oscillation_reset_angle", "unknown_is_lethal"
+    "path_norm_floor", "oscillation_reset_dist", "oscillation_reset_angle", "unknown_is_lethal",
+    "predicted_social_weight", "prediction_horizon", "predicted_social_margin", "predicted_social_norm_floor"
   };
   return keys;
 }
@@ -48,6 +49,7 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   w.velocity = sp::getDouble(nh, "velocity_weight", w.velocity);
   w.social = sp::getDouble(nh, "social_weight", w.social);
   w.path = sp::getDouble(nh, "path_weight", w.path);
+  w.predicted_social = sp::getDouble(nh, "predicted_social_weight", w.predicted_social);
   auto& g = p.goal;
   g.xy_goal_tolerance = sp::getDouble(nh, "xy_goal_tolerance", g.xy_goal_tolerance);
   g.yaw_goal_tolerance = sp::getDouble(nh, "yaw_goal_tolerance", g.yaw_goal_tolerance);
@@ -60,6 +62,10 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   p.oscillation_reset_dist = sp::getDouble(nh, "oscillation_reset_dist", p.oscillation_reset_dist);
   p.oscillation_reset_angle = sp::getDouble(nh, "oscillation_reset_angle", p.oscillation_reset_angle);
   p.unknown_is_lethal = sp::getBool(nh, "unknown_is_lethal", p.unknown_is_lethal);
+  auto& pr = p.prediction;
+  pr.horizon = sp::getDouble(nh, "prediction_horizon", pr.horizon);
+  pr.margin = sp::getDouble(nh, "predicted_social_margin", pr.margin);
+  pr.norm_floor = sp::getDouble(nh, "predicted_social_norm_floor", pr.norm_floor);
   p.control_period = control_period;
   try
   {
@@ -101,6 +107,9 @@ void NavigatorParams::validate() const
   requireParam(costmap_timeout > 0.0, "costmap_timeout", costmap_timeout, "> 0 (s)");
   requireParam(controller_patience > 0.0, "controller_patience", controller_patience, "> 0 (s)");
   requireParam(planner_patience > 0.0, "planner_patience", planner_patience, "> 0 (s)");
+  requireParam(people_timeout > 0.0, "people_timeout", people_timeout, "> 0 (s)");
+  if (people_topic.empty())
+    throw std::invalid_argument("parameter 'people_topic' must not be empty");
 }
 
 NavigatorParams loadNavigatorParams(const ros::NodeHandle& nh)
@@ -108,7 +117,7 @@ NavigatorParams loadNavigatorParams(const ros::NodeHandle& nh)
   sp::checkKeys(nh,
                 { "controller_frequency", "planner_frequency", "odom_timeout", "scan_timeout", "costmap_timeout",
                   "controller_patience", "planner_patience", "publish_candidates", "global_costmap", "local_costmap",
-                  "DWASocialPlannerROS", "global_planner" },
+                  "DWASocialPlannerROS", "global_planner", "people_topic", "people_timeout" },
                 {});
   NavigatorParams p;
   p.controller_frequency = sp::getDouble(nh, "controller_frequency", p.controller_frequency);
@@ -119,6 +128,8 @@ NavigatorParams loadNavigatorParams(const ros::NodeHandle& nh)
   p.controller_patience = sp::getDouble(nh, "controller_patience", p.controller_patience);
   p.planner_patience = sp::getDouble(nh, "planner_patience", p.planner_patience);
   p.publish_candidates = sp::getBool(nh, "publish_candidates", p.publish_candidates);
+  p.people_topic = sp::getString(nh, "people_topic", p.people_topic);
+  p.people_timeout = sp::getDouble(nh, "people_timeout", p.people_timeout);
   try
   {
     p.validate();

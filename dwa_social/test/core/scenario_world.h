@@ -1,6 +1,8 @@
-// A tiny ROS-free closed loop for scenario tests: a 6 x 6 m layered costmap (static map with boxes,
-// optional social layer, inflation), the global planner and the DWA, and a unicycle integrated from the
-// commanded (v, w). People are moved by the test and pushed into the social layer every step.
+// A tiny ROS-free closed loop for scenario tests: a square layered costmap (6 x 6 m unless told; static
+// map with boxes, optional social layer, inflation), the global planner and the DWA, and a unicycle
+// integrated from the commanded (v, w). People are moved by the test and pushed into the social layer
+// every step (true position and velocity); with predictPeople(true) the planner is also given them as
+// its people prediction (age 0, as a tracker publishing every cycle would).
 #pragma once
 
 #include <cmath>
@@ -49,22 +51,24 @@ class World
 public:
   static constexpr double kRobotRadius = 0.2;
 
-  World(const std::vector<Box>& boxes, bool with_social_layer)
+  //! @param size_m side of the square map (m), a multiple of the 0.05 m resolution.
+  World(const std::vector<Box>& boxes, bool with_social_layer, double size_m = 6.0)
     : costmap_(false, false), boxes_(boxes), with_social_(with_social_layer)
   {
+    const unsigned n = static_cast<unsigned>(std::lround(size_m / 0.05));
     sl::OccupancyMap map;
-    map.width = map.height = 120;
+    map.width = map.height = n;
     map.resolution = 0.05;
-    map.data.assign(120 * 120, 0);
-    for (unsigned j = 0; j < 120; ++j)
-      for (unsigned i = 0; i < 120; ++i)
+    map.data.assign(static_cast<std::size_t>(n) * n, 0);
+    for (unsigned j = 0; j < n; ++j)
+      for (unsigned i = 0; i < n; ++i)
       {
         const double x = (i + 0.5) * 0.05, y = (j + 0.5) * 0.05;
         for (const Box& b : boxes)
           if (b.distance(x, y) == 0.0)
-            map.data[j * 120 + i] = 100;
+            map.data[j * n + i] = 100;
       }
-    costmap_.resizeMap(120, 120, 0.05, 0.0, 0.0);
+    costmap_.resizeMap(n, n, 0.05, 0.0, 0.0);
     auto static_layer = std::make_shared<sl::StaticLayer>(sl::StaticLayerParams{});
     static_layer->setMap(map);
     costmap_.addLayer(static_layer);
@@ -91,6 +95,9 @@ public:
     return p;
   }
 
+  //! Also hand the people to the planner's prediction every step.
+  void predictPeople(bool on) { predict_ = on; }
+
   //! Drive from `start` to `goal` for at most `time_limit` s at 10 Hz; `people(t)` gives the people at t.
   Outcome run(Pose2 start, Pose2 goal, double time_limit,
               const std::function<std::vector<sl::PersonState>(double)>& people = nullptr,
@@ -111,6 +118,11 @@ public:
       std::vector<sl::PersonState> here = people ? people(now_) : std::vector<sl::PersonState>{};
       if (social_)
         social_->setPeople(here, now_);
+      std::vector<dwa_social::core::PredictedPerson> predicted;
+      if (predict_)
+        for (const auto& p : here)
+          predicted.push_back(dwa_social::core::PredictedPerson{ p, 0.0 });
+      planner.setPeople(predicted);
       costmap_.updateMap(pose.x, pose.y, pose.theta);
       const auto grid = costmap_.costmap().view();
       if (step % 10 == 0 || plan.empty() || global.isBlocked(grid, plan, dwa_social::core::nearestVertex(plan, pose.x, pose.y)))
@@ -168,6 +180,7 @@ private:
   bool with_social_;
   std::shared_ptr<sl::SocialLayer> social_;
   double now_ = 0.0;
+  bool predict_ = false;
 };
 
 }  // namespace scenario

@@ -89,6 +89,10 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "oscillation_reset_dist", d.oscillation_reset_dist },
     { "oscillation_reset_angle", d.oscillation_reset_angle },
     { "unknown_is_lethal", d.unknown_is_lethal ? 1.0 : 0.0 },
+    { "predicted_social_weight", d.weights.predicted_social },
+    { "prediction_horizon", d.prediction.horizon },
+    { "predicted_social_margin", d.prediction.margin },
+    { "predicted_social_norm_floor", d.prediction.norm_floor },
   };
   EXPECT_EQ(y.size(), expected.size()) << "navigator.yaml has keys the struct does not know (or lacks some)";
   for (const auto& kv : expected)

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <functional>
 
 #include "scenario_world.h"
 
@@ -81,4 +83,54 @@ TEST(Scenario, PersonWalkingAcrossAnIntersectionIsPassedBehindNotInFront)
                                      << ca.person_y;
   EXPECT_GT(aware.min_person_distance, 0.25 + World::kRobotRadius);
   EXPECT_GT(aware.min_box_distance, World::kRobotRadius);
+}
+
+namespace
+{
+// Open space (a 10 m x 10 m hall, no walls): the robot drives along y = 5 from x = 1 to x = 9; a person
+// walks +y along x = 5 at `speed`, timed to be on the robot's line when the robot gets there.
+constexpr double kLineX = 5.0, kRobotY = 5.0;
+std::function<std::vector<sl::PersonState>(double)> openSpaceWalker(double speed, double meet_time)
+{
+  return [speed, meet_time](double t) {
+    return std::vector<sl::PersonState>{ sl::PersonState{ kLineX, kRobotY + speed * (t - meet_time), 0.0, speed } };
+  };
+}
+
+Outcome runOpenSpaceCrossing(double speed, double meet_time, double predicted_weight)
+{
+  World hall({}, true, 10.0);
+  hall.predictPeople(true);
+  dwa_social::core::PlannerParams p = World::plannerParams();
+  p.weights.predicted_social = predicted_weight;
+  return hall.run(Pose2{ 1.0, kRobotY, 0.0 }, Pose2{ 9.0, kRobotY, 0.0 }, 60.0, openSpaceWalker(speed, meet_time), p);
+}
+
+// Body radius of the social layer's default model + the robot radius + 0.3 m.
+constexpr double kClearanceNeeded = 0.25 + World::kRobotRadius + 0.3;
+}  // namespace
+
+// The weight-0 runs are the old behaviour (snapshot costmap only) and show the scenario can fail.
+TEST(Scenario, PersonCrossingInOpenSpaceIsPassedBehindWithThePrediction)
+{
+  for (const double speed : { 1.0, 1.3 })
+  {
+    const double meet = 8.5;  // s, when the robot would reach x = 5 without people
+    const Outcome blind = runOpenSpaceCrossing(speed, meet, 0.0);
+    const Outcome aware = runOpenSpaceCrossing(speed, meet, World::plannerParams().weights.predicted_social);
+    const Crossing cb = crossing(blind, kLineX), ca = crossing(aware, kLineX);
+    ASSERT_TRUE(cb.crossed) << speed;
+    EXPECT_LT(cb.person_y, cb.robot_y) << "speed " << speed << ": without the prediction the robot should cross in "
+                                       << "front (old behaviour, scenario sanity)";
+    ASSERT_TRUE(aware.reached) << "speed " << speed << ", ended at " << aware.poses.back().x << ", "
+                               << aware.poses.back().y;
+    ASSERT_TRUE(ca.crossed);
+    EXPECT_GT(ca.person_y, ca.robot_y) << "speed " << speed << ": crossed in front of the person: robot y "
+                                       << ca.robot_y << ", person y " << ca.person_y;
+    EXPECT_GT(aware.min_person_distance, kClearanceNeeded) << "speed " << speed;
+    std::printf("speed %.1f: blind crossing robot y %.2f person y %.2f min %.2f | predicted robot y %.2f person y "
+                "%.2f min %.2f time %.1f s (blind %.1f s)\n",
+                speed, cb.robot_y, cb.person_y, blind.min_person_distance, ca.robot_y, ca.person_y,
+                aware.min_person_distance, aware.time, blind.time);
+  }
 }

@@ -5,10 +5,12 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "dwa_social/core/costmap_view.h"
 #include "dwa_social/core/global_path.h"
 #include "dwa_social/core/kinematic_limits.h"
+#include "dwa_social/core/people_prediction.h"
 #include "dwa_social/core/trajectory.h"
 
 namespace dwa_social
@@ -26,16 +28,19 @@ struct CriticContext
   Pose2 goal;
   const CostmapView* view = nullptr;
   const KinematicLimits* limits = nullptr;
+  const std::vector<PredictedPerson>* people = nullptr;  // tracked people (ages clamped >= 0); may be empty
 };
 
-//! A critic's verdict on one trajectory: a raw value, or a rejection with a static reason.
+//! A critic's verdict on one trajectory: a raw value, or a rejection with a static reason (and the
+//! number behind it, e.g. the time along the trajectory, reported by Rejection::describe()).
 struct CriticScore
 {
   bool ok = true;
   double raw = 0.0;
   const char* reason = "";
-  static CriticScore value(double raw) { return CriticScore{ true, raw, "" }; }
-  static CriticScore reject(const char* reason) { return CriticScore{ false, 0.0, reason }; }
+  double detail = 0.0;
+  static CriticScore value(double raw) { return CriticScore{ true, raw, "", 0.0 }; }
+  static CriticScore reject(const char* reason, double detail = 0.0) { return CriticScore{ false, 0.0, reason, detail }; }
 };
 
 class Critic

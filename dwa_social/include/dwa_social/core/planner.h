@@ -60,6 +60,13 @@ public:
   void setPlan(const Path2& plan) { plan_ = plan; }
   const Path2& plan() const { return plan_; }
 
+  //! Tracked people for the next cycles (local costmap frame; age = seconds from each measurement to the
+  //! next computeVelocityCommands, negative ages are clamped to 0). Non-finite entries are skipped and
+  //! counted. An empty vector: nobody (the predictive critic scores 0). The caller refreshes the ages
+  //! every cycle.
+  PeopleInput setPeople(const std::vector<PredictedPerson>& people);
+  const std::vector<PredictedPerson>& people() const { return people_; }
+
   //! One control cycle. `grid` must stay valid during the call only.
   PlanResult computeVelocityCommands(const Pose2& robot, double v, double w, const social_layer::core::GridView& grid);
 
@@ -83,6 +90,7 @@ private:
   CostmapView view_;
   Scorer scorer_;
   Path2 plan_;
+  std::vector<PredictedPerson> people_;
   Pose2 goal_;
   bool has_goal_ = false;
   bool xy_latched_ = false;

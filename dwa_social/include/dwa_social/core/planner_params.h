@@ -2,13 +2,15 @@
 #pragma once
 
 #include "dwa_social/core/kinematic_limits.h"
+#include "dwa_social/core/people_prediction.h"
 #include "dwa_social/core/rollout.h"
 
 namespace dwa_social
 {
 namespace core
 {
-//! Weights of G = alpha heading + beta dist + gamma velocity - delta social - epsilon path.
+//! Weights of G = alpha heading + beta dist + gamma velocity - delta social - epsilon path
+//! - zeta predicted_social.
 struct CriticWeights
 {
   double heading = 0.5;  // alpha, >= 0
@@ -16,6 +18,7 @@ struct CriticWeights
   double velocity = 1.0;  // gamma, >= 0
   double social = 8.0;  // delta, >= 0
   double path = 0.6;  // epsilon, >= 0 (0 disables the path-alignment term)
+  double predicted_social = 8.0;  // zeta, >= 0 (0 disables the predictive social critic and its rejection)
 };
 
 struct GoalParams
@@ -42,6 +45,7 @@ struct PlannerParams
   double oscillation_reset_dist = 0.05;  // m, travel that re-allows a direction flip, > 0
   double oscillation_reset_angle = 0.2;  // rad, rotation that re-allows a flip, > 0
   bool unknown_is_lethal = true;  // NO_INFORMATION / off-map cells stop trajectories
+  PredictionParams prediction;  // predictive social critic (personal_space: the social layer's values)
 
   //! @throws std::invalid_argument naming the parameter and the allowed range.
   void validate() const;

@@ -2,16 +2,20 @@
 // (social_layer::CostmapHost), the A* global planner and the DWA core; action server `move_base`
 // (move_base_msgs/MoveBaseAction) and topic `move_base_simple/goal`; publishes cmd_vel, ~global_plan,
 // ~local_plan, ~candidate_trajectories, ~critic_scores. A watchdog stops the robot (zero cmd_vel) on
-// stale odom, scan or local costmap. Thin glue: every decision is the core's.
+// stale odom, scan or local costmap. People (human_tracker/People on ~people_topic) are transformed into
+// the local costmap's frame at their stamp and handed to the DWA's people prediction every cycle.
+// Thin glue: every decision is the core's.
 #pragma once
 
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include <actionlib/server/simple_action_server.h>
 #include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/PoseStamped.h>
+#include <human_tracker/People.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -41,6 +45,9 @@ private:
   void simpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void peopleCallback(const human_tracker::People::ConstPtr& msg);
+  //! The people for this cycle with their ages at `now` (empty when none or older than people_timeout).
+  std::vector<core::PredictedPerson> peopleAt(const ros::Time& now) const;
   void reconfigure(dwa_social::DWASocialConfig& config, uint32_t level);
 
   //! Why the robot must not drive now ("" when odom, scan and the local costmap are fresh).
@@ -67,12 +74,14 @@ private:
   std::unique_ptr<dynamic_reconfigure::Server<dwa_social::DWASocialConfig>> reconfigure_;
 
   ros::Publisher cmd_pub_, global_plan_pub_, local_plan_pub_, candidates_pub_, scores_pub_, action_goal_pub_;
-  ros::Subscriber odom_sub_, scan_sub_, simple_goal_sub_;
+  ros::Subscriber odom_sub_, scan_sub_, simple_goal_sub_, people_sub_;
 
   mutable std::mutex state_mutex_;  // odom / scan state from subscriber threads
   double odom_v_ = 0.0, odom_w_ = 0.0;
   ros::Time odom_stamp_, scan_stamp_;
   bool have_odom_ = false, have_scan_ = false;
+  std::vector<social_layer::core::PersonState> people_;  // local costmap frame, at people_stamp_
+  ros::Time people_stamp_;
 
   geometry_msgs::PoseStamped goal_global_;
   core::Path2 global_path_;  // global frame

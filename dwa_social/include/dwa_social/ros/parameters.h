@@ -19,6 +19,7 @@ namespace ros_glue
 const std::set<std::string>& plannerKeys();
 
 //! Read the DWA parameters under `nh`; `control_period` (s) comes from the host's controller_frequency.
+//! prediction.personal_space keeps its defaults: the host sets the social layer's values.
 //! `host_keys` are further keys the host reads itself from the same namespace (not refused).
 //! @throws std::invalid_argument naming the parameter.
 core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_period,
@@ -38,6 +39,8 @@ struct NavigatorParams
   double controller_patience = 5.0;  // s without a valid command before the goal is aborted, > 0
   double planner_patience = 5.0;  // s without a global plan before the goal is aborted, > 0
   bool publish_candidates = true;  // publish ~candidate_trajectories (markers)
+  std::string people_topic = "people";  // human_tracker/People for the DWA's people prediction
+  double people_timeout = 1.0;  // s, people older than this are not predicted, > 0
   //! @throws std::invalid_argument naming the parameter.
   void validate() const;
 };

@@ -1,0 +1,52 @@
+// People as an input to the planner: each person's state in the local costmap's frame (x, y, vx, vy)
+// and its age (s from the measurement to the start of this control cycle), extrapolated with constant
+// velocity; and the parameters of the predictive social critic (critics/predicted_social.h).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "social_layer/core/personal_space.h"
+#include "social_layer/core/personal_space_params.h"
+
+namespace dwa_social
+{
+namespace core
+{
+//! One tracked person handed to the planner for one control cycle.
+struct PredictedPerson
+{
+  social_layer::core::PersonState state;  // m, m/s, local costmap frame, at the measurement stamp
+  double age = 0.0;  // s, cycle start - measurement stamp (negative: clamped to 0 by the planner)
+};
+
+//! The person `seconds` after its measurement stamp under constant velocity (same velocity).
+social_layer::core::PersonState extrapolate(const social_layer::core::PersonState& person, double seconds);
+
+//! What Planner::setPeople kept.
+struct PeopleInput
+{
+  std::size_t accepted = 0;
+  std::size_t skipped_non_finite = 0;  // NaN/inf position, velocity or age: skipped
+};
+
+//! Parameters of the predictive social critic.
+struct PredictionParams
+{
+  //! s, a person is extrapolated at most this long after its stamp (age + rollout time); rollout poses
+  //! later than that are not scored by the critic. > 0.
+  double horizon = 3.0;
+  //! m, a trajectory is rejected when the robot's circumscribed circle comes closer than
+  //! body_radius + margin to a predicted person. >= 0.
+  double margin = 0.1;
+  //! cost*s, the predicted social term is normalised by max(largest among candidates, floor). >= 0.
+  double norm_floor = 150.0;
+  //! The personal-space model, the same values as the social layer (loaded from its namespace).
+  social_layer::core::PersonalSpaceParams personal_space;
+
+  //! @throws std::invalid_argument naming the parameter.
+  void validate() const;
+};
+
+}  // namespace core
+}  // namespace dwa_social

@@ -1,0 +1,36 @@
+#include "dwa_social/core/people_prediction.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "dwa_social/core/validation.h"
+
+namespace dwa_social
+{
+namespace core
+{
+social_layer::core::PersonState extrapolate(const social_layer::core::PersonState& person, double seconds)
+{
+  social_layer::core::PersonState out = person;
+  out.x += person.vx * seconds;
+  out.y += person.vy * seconds;
+  return out;
+}
+
+void PredictionParams::validate() const
+{
+  requireParam(horizon > 0.0 && horizon <= 60.0, "prediction_horizon", horizon, "in (0, 60] (s)");
+  requireParam(margin >= 0.0, "predicted_social_margin", margin, ">= 0 (m)");
+  requireParam(norm_floor >= 0.0, "predicted_social_norm_floor", norm_floor, ">= 0 (cost*s)");
+  try
+  {
+    personal_space.validate();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(std::string("personal space of the prediction: ") + e.what());
+  }
+}
+
+}  // namespace core
+}  // namespace dwa_social

@@ -1,0 +1,81 @@
+#include "dwa_social/critics/predicted_social.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dwa_social
+{
+namespace critics
+{
+namespace sl = social_layer::core;
+
+PredictedSocialCritic::PredictedSocialCritic(double weight, const core::PredictionParams& params)
+  : Critic("predicted_social", weight)
+{
+  setParams(params);
+}
+
+void PredictedSocialCritic::setParams(const core::PredictionParams& params)
+{
+  params.validate();
+  params_ = params;
+}
+
+void PredictedSocialCritic::prepare(const core::CriticContext& ctx)
+{
+  people_.clear();
+  robot_radius_ = ctx.view != nullptr ? ctx.view->footprint().circumscribed_radius : 0.0;
+  const double reject = params_.personal_space.body_radius + params_.margin + robot_radius_;
+  reject_sq_ = reject * reject;
+  if (weight() == 0.0 || ctx.people == nullptr)
+    return;
+  const sl::PersonalSpaceParams& ps = params_.personal_space;
+  for (const core::PredictedPerson& p : *ctx.people)
+  {
+    if (!p.state.finite() || !std::isfinite(p.age) || p.age > params_.horizon)
+      continue;
+    // The farthest any cost reaches from the person: the cutoff distance of its widest sigma (the egg's
+    // shape does not change under constant velocity), at least the lethal body.
+    const sl::PersonalSpaceShape shape = sl::personalSpaceShape(p.state, ps);
+    const double sigma = std::max({ shape.sigma_front, shape.sigma_rear, shape.sigma_side });
+    const double reach = std::max(sl::cutoffDistance(sigma, ps), ps.body_radius) + robot_radius_;
+    people_.push_back(Person{ p.state, std::max(0.0, p.age), reach * reach });
+  }
+}
+
+core::CriticScore PredictedSocialCritic::score(const core::Trajectory& traj, const core::FootprintStats&) const
+{
+  if (people_.empty())
+    return core::CriticScore::value(0.0);
+  const sl::PersonalSpaceParams& ps = params_.personal_space;
+  double sum = 0.0;
+  for (std::size_t k = 1; k < traj.poses.size(); ++k)
+  {
+    const core::Pose2& q = traj.poses[k];
+    const double t = traj.dt * static_cast<double>(k);
+    std::uint8_t highest = 0;
+    for (const Person& p : people_)
+    {
+      const double te = p.age + t;
+      if (te > params_.horizon)
+        continue;
+      const sl::PersonState at = core::extrapolate(p.state, te);
+      const double dx = at.x - q.x, dy = at.y - q.y;
+      const double d_sq = dx * dx + dy * dy;
+      if (d_sq <= reject_sq_)
+        return core::CriticScore::reject(kRejectReason, t);
+      if (d_sq > p.reach_sq)
+        continue;
+      // The point of the robot's circle nearest the person (d > robot radius here, since the rejection
+      // distance is at least the robot radius).
+      const double d = std::sqrt(d_sq);
+      const double s = d > 0.0 ? robot_radius_ / d : 0.0;
+      highest = std::max(highest, sl::personalSpaceCost(at, ps, q.x + s * dx, q.y + s * dy));
+    }
+    sum += static_cast<double>(highest) * traj.dt;
+  }
+  return core::CriticScore::value(sum);
+}
+
+}  // namespace critics
+}  // namespace dwa_social

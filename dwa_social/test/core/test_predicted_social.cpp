@@ -1,0 +1,190 @@
+// The predictive social critic against hand computation of Kirby's personal space at the extrapolated
+// person position, its horizon cap, the early exit by distance, its rejection (named through the
+// scorer), weight 0 switching it off, and the planner's people input refusing non-finite people.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "dwa_social/core/planner.h"
+#include "dwa_social/core/scorer.h"
+#include "dwa_social/critics/predicted_social.h"
+#include "social_layer/core/footprint.h"
+
+using namespace dwa_social;
+using core::Pose2;
+using core::PredictedPerson;
+using core::Trajectory;
+namespace sl = social_layer::core;
+
+namespace
+{
+constexpr double kRobotRadius = 0.2;
+
+// The robot standing at the origin for one step of dt (v = 0): pose 1 is scored at t = dt.
+Trajectory standing(double dt)
+{
+  Trajectory t;
+  t.dt = dt;
+  t.poses = { Pose2{ 0, 0, 0 }, Pose2{ 0, 0, 0 } };
+  return t;
+}
+
+struct Fixture
+{
+  core::CostmapView view;
+  std::vector<PredictedPerson> people;
+  core::CriticContext ctx;
+  Fixture()
+  {
+    view.setFootprint(sl::makeCircularFootprint(kRobotRadius));
+    ctx.view = &view;
+    ctx.people = &people;
+  }
+};
+}  // namespace
+
+TEST(PredictedSocial, PersonWalkingTowardThePoseCostsTheFormulaAtItsExtrapolatedPosition)
+{
+  // Person at x = 2 walking -x at 1 m/s, measured 0.5 s ago; the pose is scored at t = 0.5 s, so the
+  // person is predicted at x = 2 - 1 * (0.5 + 0.5) = 1.0, facing the robot. Moving: sigma_h =
+  // max(velocity_scale 2 s * 1 m/s, 0.5) = 2 m in front. Nearest point of the robot's circle: x = 0.2, so
+  // d_front = 0.8 m, d_side = 0: cost = round(252 exp(-0.8^2 / (2 * 2^2))) = round(232.63) = 233;
+  // raw = 233 * dt = 116.5 cost*s. (Unpredicted, the person would be 1.8 m away: round(252 exp(-1.8^2/8)) = 168.)
+  Fixture f;
+  f.people = { PredictedPerson{ sl::PersonState{ 2.0, 0.0, -1.0, 0.0 }, 0.5 } };
+  critics::PredictedSocialCritic critic(1.0, core::PredictionParams{});
+  critic.prepare(f.ctx);
+  const core::CriticScore s = critic.score(standing(0.5), core::FootprintStats{});
+  ASSERT_TRUE(s.ok);
+  EXPECT_DOUBLE_EQ(std::round(252.0 * std::exp(-0.8 * 0.8 / 8.0)), 233.0);
+  EXPECT_DOUBLE_EQ(s.raw, 233.0 * 0.5);
+}
+
+TEST(PredictedSocial, PersonWalkingAwayBehindIsCostedWithTheRearSigma)
+{
+  // Person at x = 1 walking +x (away from the robot) at 1 m/s, age 0, t = 0.25 s: predicted at x = 1.25,
+  // robot behind it: sigma_r = rear_ratio 0.5 * 2 m = 1 m, d = 1.25 - 0.2 = 1.05 m:
+  // cost = round(252 exp(-1.05^2 / 2)) = round(145.21) = 145; raw = 145 * 0.25.
+  Fixture f;
+  f.people = { PredictedPerson{ sl::PersonState{ 1.0, 0.0, 1.0, 0.0 }, 0.0 } };
+  critics::PredictedSocialCritic critic(1.0, core::PredictionParams{});
+  critic.prepare(f.ctx);
+  EXPECT_DOUBLE_EQ(std::round(252.0 * std::exp(-1.05 * 1.05 / 2.0)), 145.0);
+  EXPECT_DOUBLE_EQ(critic.score(standing(0.25), core::FootprintStats{}).raw, 145.0 * 0.25);
+}
+
+TEST(PredictedSocial, TheHighestPersonPerPoseCountsAndPosesAccumulateByDt)
+{
+  // Two standing people (round Gaussian, sigma_static 0.5 m) at 0.6 m and 1.0 m; per pose the nearer
+  // one's cost counts: round(252 exp(-0.4^2 / 0.5)) = 183, over 3 poses of 0.1 s: 3 * 18.3.
+  Fixture f;
+  f.people = { PredictedPerson{ sl::PersonState{ 1.0, 0.0, 0.0, 0.0 }, 0.0 },
+               PredictedPerson{ sl::PersonState{ 0.0, 0.6, 0.0, 0.0 }, 0.0 } };
+  critics::PredictedSocialCritic critic(1.0, core::PredictionParams{});
+  critic.prepare(f.ctx);
+  Trajectory t = standing(0.1);
+  t.poses.resize(4, Pose2{ 0, 0, 0 });
+  EXPECT_DOUBLE_EQ(std::round(252.0 * std::exp(-0.16 / 0.5)), 183.0);
+  EXPECT_NEAR(critic.score(t, core::FootprintStats{}).raw, 3 * 183.0 * 0.1, 1e-9);
+}
+
+TEST(PredictedSocial, PosesPastThePredictionHorizonAreNotScored)
+{
+  Fixture f;
+  f.people = { PredictedPerson{ sl::PersonState{ 2.0, 0.0, -1.0, 0.0 }, 0.5 } };
+  core::PredictionParams p;
+  p.horizon = 0.9;  // age 0.5 + t 0.5 = 1.0 s > 0.9 s
+  critics::PredictedSocialCritic critic(1.0, p);
+  critic.prepare(f.ctx);
+  EXPECT_EQ(critic.score(standing(0.5), core::FootprintStats{}).raw, 0.0);
+  p.horizon = 1.0;
+  critic.setParams(p);
+  critic.prepare(f.ctx);
+  EXPECT_DOUBLE_EQ(critic.score(standing(0.5), core::FootprintStats{}).raw, 233.0 * 0.5);
+}
+
+TEST(PredictedSocial, PersonBeyondItsPersonalSpaceReachCostsNothing)
+{
+  Fixture f;
+  f.people = { PredictedPerson{ sl::PersonState{ 0.0, 9.0, 0.0, 0.0 }, 0.0 } };
+  critics::PredictedSocialCritic critic(1.0, core::PredictionParams{});
+  critic.prepare(f.ctx);
+  EXPECT_EQ(critic.activePeople(), 1u);
+  EXPECT_EQ(critic.score(standing(0.5), core::FootprintStats{}).raw, 0.0);
+}
+
+TEST(PredictedSocial, PersonPredictedIntoTheRobotRejectsWithTheCriticNameAndTime)
+{
+  // Person 1.0 m ahead walking at the robot at 1 m/s: at t = 0.5 s it is 0.5 m from the centre, inside
+  // body_radius 0.25 + margin 0.1 + robot radius 0.2 = 0.55 m. At t = 0.4 s (0.6 m) not yet.
+  Fixture f;
+  f.people = { PredictedPerson{ sl::PersonState{ 1.0, 0.0, -1.0, 0.0 }, 0.0 } };
+  core::Scorer scorer;
+  scorer.addCritic(std::make_unique<critics::PredictedSocialCritic>(1.0, core::PredictionParams{}));
+  scorer.prepare(f.ctx);
+  core::ScoreTable table;
+  table.reset(2, 1);
+  scorer.scoreCandidate(0, standing(0.4), core::FootprintStats{}, table);
+  scorer.scoreCandidate(1, standing(0.5), core::FootprintStats{}, table);
+  EXPECT_FALSE(table.rejected(0));
+  ASSERT_TRUE(table.rejected(1));
+  EXPECT_STREQ(table.rejection(1).critic, "predicted_social");
+  EXPECT_STREQ(table.rejection(1).reason, critics::PredictedSocialCritic::kRejectReason);
+  EXPECT_DOUBLE_EQ(table.rejection(1).value, 0.5);
+  EXPECT_NE(table.rejection(1).describe().find("predicted_social: robot comes within"), std::string::npos);
+}
+
+TEST(PredictedSocial, WeightZeroDisablesCostAndRejection)
+{
+  Fixture f;
+  f.people = { PredictedPerson{ sl::PersonState{ 0.5, 0.0, 0.0, 0.0 }, 0.0 } };
+  critics::PredictedSocialCritic critic(0.0, core::PredictionParams{});
+  critic.prepare(f.ctx);
+  const core::CriticScore s = critic.score(standing(0.5), core::FootprintStats{});
+  EXPECT_TRUE(s.ok);
+  EXPECT_EQ(s.raw, 0.0);
+}
+
+TEST(PredictedSocial, BadParametersAreRefusedNamingTheKey)
+{
+  core::PredictionParams p;
+  p.horizon = 0.0;
+  try
+  {
+    critics::PredictedSocialCritic c(1.0, p);
+    FAIL() << "horizon 0 accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("prediction_horizon"), std::string::npos) << e.what();
+  }
+  p = core::PredictionParams{};
+  p.personal_space.body_radius = -1.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+TEST(PredictedSocial, PlannerSkipsNonFinitePeopleAndClampsNegativeAges)
+{
+  core::Planner planner(core::PlannerParams{});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const core::PeopleInput in = planner.setPeople({ PredictedPerson{ sl::PersonState{ 1, 2, 0, 0 }, -0.2 },
+                                                   PredictedPerson{ sl::PersonState{ nan, 2, 0, 0 }, 0.0 },
+                                                   PredictedPerson{ sl::PersonState{ 1, 2, 0, INFINITY }, 0.0 },
+                                                   PredictedPerson{ sl::PersonState{ 1, 2, 0, 0 }, nan } });
+  EXPECT_EQ(in.accepted, 1u);
+  EXPECT_EQ(in.skipped_non_finite, 3u);
+  ASSERT_EQ(planner.people().size(), 1u);
+  EXPECT_EQ(planner.people()[0].age, 0.0);
+  EXPECT_TRUE(planner.setPeople({}).accepted == 0 && planner.people().empty());
+}
+
+TEST(PredictedSocial, ExtrapolationIsConstantVelocity)
+{
+  const sl::PersonState p = core::extrapolate(sl::PersonState{ 1.0, -2.0, 0.5, 1.2 }, 2.0);
+  EXPECT_DOUBLE_EQ(p.x, 2.0);
+  EXPECT_DOUBLE_EQ(p.y, 0.4);
+  EXPECT_DOUBLE_EQ(p.vx, 0.5);
+  EXPECT_DOUBLE_EQ(p.vy, 1.2);
+}
