@@ -6,13 +6,17 @@ detection per person plus one clutter detection, every other batch is followed b
 (with its camera view, so the false-positive check runs). The tracker is warmed up until all N
 tracks are confirmed, then each batch is timed. Prints a markdown table with the median over
 repeated runs for the numpy backend (vectorised predict/update, state kept in filterpy) and the
-filterpy backend (KalmanFilter.predict/update per track).
+filterpy backend (KalmanFilter.predict/update per track). ``--stages`` adds a table of where the
+time of a numpy-backend batch goes (each stage timed with perf_counter around the tracker's own
+functions; the wrappers add ~0.3 us per call, so the instrumented total exceeds the plain figure).
 """
 import argparse
+import contextlib
 import math
 import statistics
 import sys
 import time
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +24,8 @@ from tqdm import tqdm
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
+import human_tracker.core.tracker as tracker_module  # noqa: E402
+from human_tracker.core.track import Track  # noqa: E402
 from human_tracker.core.tracker import CameraView, Tracker  # noqa: E402
 from human_tracker.core.tracker_params import KALMAN_BACKENDS, TrackerParams  # noqa: E402
 from human_tracker.core.types import SOURCE_CAMERA, SOURCE_LIDAR, Detection, DetectionBatch  # noqa: E402
@@ -58,16 +64,91 @@ def scenario(n_people, n_batches, seed):
     return out
 
 
+def _load_average():
+    try:
+        return " ".join(Path("/proc/loadavg").read_text().split()[:3])
+    except OSError:
+        return "unknown"
+
+
 def run_once(backend, batches, warmup):
+    """(wall ms, CPU ms) per timed batch and the number of confirmed tracks at the end."""
     tracker = Tracker(TrackerParams(kalman_backend=backend, reorder_window=0.0))
     for batch, view in batches[:warmup]:
         tracker.update(batch, view)
     timed = batches[warmup:]
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for batch, view in timed:
         tracker.update(batch, view)
-    elapsed = time.perf_counter() - t0
-    return 1e3 * elapsed / len(timed), len(tracker.confirmed())
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    return 1e3 * wall / len(timed), 1e3 * cpu / len(timed), len(tracker.confirmed())
+
+
+#: (stage, owner, attribute) timed by --stages; owner = class or module whose attribute is wrapped.
+STAGES = [
+    ("convert detections", Tracker, "_valid_detections"),
+    ("predict all tracks", Tracker, "_predict"),
+    ("deletion check", Tracker, "_delete_dead"),
+    ("gate (S^-1, Mahalanobis)", tracker_module, "inverse_2x2"),
+    ("gate (S^-1, Mahalanobis)", tracker_module, "mahalanobis_squared_inv"),
+    ("gate (S^-1, Mahalanobis)", tracker_module, "mahalanobis_squared"),
+    ("assignment", tracker_module, "assign"),
+    ("KF update (matched)", Tracker, "_update"),
+    ("hit bookkeeping", Track, "record_hit"),
+    ("misses / camera FP check", Tracker, "_record_misses"),
+    ("new tracks", tracker_module, "Track"),
+    ("new tracks", Tracker, "_append"),
+    ("total per batch", Tracker, "_apply"),
+]
+
+
+@contextlib.contextmanager
+def stage_timers(acc):
+    """Wrap every STAGES function so that its wall time is added to ``acc[stage]`` (s)."""
+    originals = []
+
+    def timed(stage, fn):
+        def wrapper(*args, **kwargs):
+            t0 = time.perf_counter()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                acc[stage] += time.perf_counter() - t0
+        return wrapper
+
+    try:
+        for stage, owner, name in STAGES:
+            fn = getattr(owner, name)
+            originals.append((owner, name, fn))
+            setattr(owner, name, timed(stage, fn))
+        yield acc
+    finally:
+        for owner, name, fn in reversed(originals):
+            setattr(owner, name, fn)
+
+
+def stage_table(batches, warmup, repeats):
+    """Median us per batch of every stage (numpy backend), as markdown lines."""
+    per_run = []
+    timed = batches[warmup:]
+    for _ in range(repeats):
+        tracker = Tracker(TrackerParams(reorder_window=0.0))
+        for batch, view in batches[:warmup]:
+            tracker.update(batch, view)
+        acc = Counter()
+        with stage_timers(acc):
+            for batch, view in timed:
+                tracker.update(batch, view)
+        per_run.append({k: 1e6 * v / len(timed) for k, v in acc.items()})
+    stages = list(dict.fromkeys(stage for stage, _, _ in STAGES))
+    med = {k: statistics.median(r.get(k, 0.0) for r in per_run) for k in stages}
+    lines = ["| stage (numpy backend) | us per batch (median) |", "|---|---|"]
+    for k in stages[:-1]:
+        lines.append(f"| {k} | {med[k]:.1f} |")
+    other = med[stages[-1]] - sum(med[k] for k in stages[:-1])
+    lines.append(f"| rest of the batch (result, stats, loop) | {other:.1f} |")
+    lines.append(f"| **{stages[-1]}** (instrumented) | **{med[stages[-1]]:.1f}** |")
+    return lines
 
 
 def main(argv=None):
@@ -78,6 +159,8 @@ def main(argv=None):
                         help="LiDAR batches per run after warm-up (default 300)")
     parser.add_argument("--repeats", type=int, default=7, help="runs per backend (default 7)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--stages", action="store_true",
+                        help="also time each stage of a batch (numpy backend)")
     args = parser.parse_args(argv)
 
     warmup = 20          # LiDAR + camera batches until every track is confirmed
@@ -86,21 +169,30 @@ def main(argv=None):
     rows = []
     with tqdm(total=args.repeats * len(KALMAN_BACKENDS), desc="bench_fusion", file=sys.stderr) as bar:
         for backend in KALMAN_BACKENDS:
-            times, confirmed = [], 0
+            times, cpu_times, confirmed = [], [], 0
             for _ in range(args.repeats):
-                ms, confirmed = run_once(backend, batches, warmup_batches)
+                ms, cpu_ms, confirmed = run_once(backend, batches, warmup_batches)
                 times.append(ms)
+                cpu_times.append(cpu_ms)
                 bar.update()
-            rows.append((backend, confirmed, statistics.median(times), min(times), max(times)))
+            rows.append((backend, confirmed, statistics.median(times), min(times), max(times),
+                         statistics.median(cpu_times)))
     print(f"Fusion tracker, {args.people} people (+1 clutter detection), LiDAR 10 Hz + camera 5 Hz, "
           f"median of {args.repeats} runs x {len(batches) - warmup_batches} batches")
     print()
-    print("| backend | confirmed tracks | ms per batch (median) | min | max | target |")
-    print("|---|---|---|---|---|---|")
-    for backend, confirmed, med, lo, hi in rows:
+    print("| backend | confirmed tracks | ms per batch (median, wall) | min | max | "
+          "CPU ms per batch (median) | target |")
+    print("|---|---|---|---|---|---|---|")
+    for backend, confirmed, med, lo, hi, cpu in rows:
         ok = "met" if med < TARGET_MS else "missed"
-        print(f"| {backend} | {confirmed} | {med:.3f} | {lo:.3f} | {hi:.3f} | "
-              f"< {TARGET_MS} ms ({ok}) |")
+        ok_cpu = "met" if cpu < TARGET_MS else "missed"
+        print(f"| {backend} | {confirmed} | {med:.3f} | {lo:.3f} | {hi:.3f} | {cpu:.3f} | "
+              f"< {TARGET_MS} ms (wall: {ok}, CPU: {ok_cpu}) |")
+    print(f"\nload average while running: {_load_average()} (2-core VM shared with other jobs: "
+          "wall time grows with load, the process's CPU time much less)")
+    if args.stages:
+        print()
+        print("\n".join(stage_table(batches, warmup_batches, args.repeats)))
 
 
 if __name__ == "__main__":

@@ -2,7 +2,11 @@
 import numpy as np
 from scipy.stats import chi2
 
-from human_tracker.core.association import associate, gate_threshold, mahalanobis_squared
+import pytest
+from scipy.optimize import linear_sum_assignment
+
+from human_tracker.core.association import (assign, associate, gate_threshold, mahalanobis_squared,
+                                            mahalanobis_squared_inv)
 
 
 def test_gate_threshold_is_chi_square_two_dof_quantile():
@@ -71,3 +75,34 @@ def test_empty_inputs_give_empty_association():
 
 def test_nan_distance_is_never_matched():
     assert associate(np.array([[np.nan]]), 9.0).matches == []
+
+
+def reference_assignment(d2, threshold):
+    """The plain Hungarian solution restricted to in-gate pairs (no fast path)."""
+    inside = np.isfinite(d2) & (d2 <= threshold)
+    cost = np.where(inside, d2, threshold * (min(d2.shape) + 1) + 1.0)
+    rows, cols = linear_sum_assignment(cost)
+    keep = inside[rows, cols]
+    return rows[keep].tolist(), cols[keep].tolist()
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_assignment_with_disjoint_gates_shortcut_equals_hungarian(seed):
+    rng = np.random.default_rng(seed)
+    n, m = rng.integers(1, 8, size=2)
+    d2 = rng.uniform(0.0, 30.0, size=(n, m))        # sparse or crowded gates, depending on seed
+    d2[rng.random((n, m)) < 0.1] = np.nan
+    rows, cols = assign(d2, 9.21)
+    assert (rows.tolist(), cols.tolist()) == reference_assignment(d2, 9.21)
+
+
+def test_shared_noise_mahalanobis_from_inverse_equals_general_form():
+    rng = np.random.default_rng(2)
+    A = rng.normal(size=(3, 2, 2))
+    cov = A @ np.swapaxes(A, 1, 2) + 0.05 * np.eye(2)
+    tracks, dets = rng.normal(size=(3, 2)), rng.normal(size=(4, 2))
+    R = np.array([[0.02, 0.005], [0.005, 0.03]])
+    general = mahalanobis_squared(tracks, cov, dets, np.broadcast_to(R, (4, 2, 2)))
+    np.testing.assert_allclose(mahalanobis_squared(tracks, cov, dets, R), general, rtol=1e-12)
+    np.testing.assert_allclose(mahalanobis_squared_inv(tracks, np.linalg.inv(cov + R), dets),
+                               general, rtol=1e-12)

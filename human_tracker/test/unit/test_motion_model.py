@@ -4,7 +4,8 @@ import pytest
 from filterpy.common import Q_continuous_white_noise
 from filterpy.kalman import KalmanFilter
 
-from human_tracker.core.motion_model import (H, innovation_covariances, predict_many, process_noise,
+from human_tracker.core.motion_model import (H, innovation_covariances, inverse_2x2,
+                                             predict_in_place, predict_many, process_noise,
                                              transition_matrix, update_many)
 
 
@@ -85,3 +86,49 @@ def test_predicted_covariance_stays_symmetric(dt):
     P = np.diag([0.1, 0.2, 0.5, 0.7])[None]
     _, Pp = predict_many(np.zeros((1, 4)), P, transition_matrix(dt), process_noise(dt, 0.8))
     np.testing.assert_allclose(Pp[0], Pp[0].T)
+
+
+def random_states(n, seed=0):
+    rng = np.random.default_rng(seed)
+    A = rng.normal(size=(n, 4, 4))
+    return rng.normal(size=(n, 4)), A @ np.swapaxes(A, 1, 2) + 0.1 * np.eye(4)
+
+
+@pytest.mark.parametrize("dt", [0.0, 0.03, 0.1, 2.0])
+def test_in_place_prediction_equals_f_p_ft_plus_q(dt):
+    X, P = random_states(9)
+    Q = process_noise(dt, 0.7)
+    X_ref, P_ref = predict_many(X, P, transition_matrix(dt), Q)
+    X_view, P_view = X, P                      # the arrays are overwritten, not rebound
+    predict_in_place(X, P, dt, Q)
+    assert X is X_view and P is P_view
+    np.testing.assert_allclose(X, X_ref, atol=1e-12)
+    np.testing.assert_allclose(P, P_ref, atol=1e-12)
+
+
+def test_in_place_prediction_works_on_strided_rows_and_refuses_transposed_matrices():
+    X, P = random_states(6)
+    Q = process_noise(0.1, 1.0)
+    X_ref, P_ref = predict_many(X[::2], P[::2], transition_matrix(0.1), Q)
+    predict_in_place(X[::2], P[::2], 0.1, Q)                 # every other row, in place
+    np.testing.assert_allclose(P[::2], P_ref, atol=1e-12)
+    np.testing.assert_allclose(X[::2], X_ref, atol=1e-12)
+    with pytest.raises(ValueError):                          # a copy would be needed
+        predict_in_place(X, np.swapaxes(P, 1, 2), 0.1, Q)
+
+
+def test_closed_form_2x2_inverse_matches_linalg_and_survives_singular_matrices():
+    _, P = random_states(5, seed=3)
+    S = P[:, :2, :2] + np.array([[0.01, 0.002], [0.002, 0.02]])
+    np.testing.assert_allclose(inverse_2x2(S), np.linalg.inv(S), rtol=1e-12)
+    singular = inverse_2x2(np.zeros((1, 2, 2)))
+    assert not np.isfinite(singular).any()
+
+
+def test_update_with_precomputed_inverse_innovation_equals_update_without():
+    X, P = random_states(4, seed=5)
+    z = np.random.default_rng(1).normal(size=(4, 2))
+    R = np.eye(2) * 0.04
+    S_inv = np.linalg.inv(innovation_covariances(P, R))
+    for a, b in zip(update_many(X, P, z, R), update_many(X, P, z, R, S_inv=S_inv)):
+        np.testing.assert_allclose(a, b, atol=1e-12)

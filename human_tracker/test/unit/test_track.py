@@ -113,3 +113,23 @@ def test_snapshot_is_a_copy_with_age():
     assert t.x[0] == 1.0
     np.testing.assert_allclose(s.position, [99.0, 2.0])
     assert s.age == 2.5
+
+
+def test_hit_with_speed_updates_the_static_flag():
+    t = make_track(TrackerParams(static_speed_enter=0.15, static_speed_exit=0.3))
+    t.record_hit(10.1, SOURCE_LIDAR, 0.8, speed=0.5)
+    assert not t.is_static
+    t.record_hit(10.2, SOURCE_LIDAR, 0.8)           # no speed given: flag unchanged
+    assert not t.is_static
+    t.record_hit(10.3, SOURCE_LIDAR, 0.8, speed=0.1)
+    assert t.is_static
+
+
+def test_track_reusing_a_filter_starts_from_its_own_detection():
+    old = make_track()
+    old.set_state(np.array([5.0, 5.0, 1.0, 1.0]), np.eye(4) * 3.0)
+    new = Track(8, np.array([-1.0, 0.5]), R, 11.0, SOURCE_CAMERA, 0.9, TrackerParams(), kf=old.kf)
+    assert new.kf is old.kf
+    np.testing.assert_array_equal(new.x, [-1.0, 0.5, 0.0, 0.0])
+    np.testing.assert_array_equal(new.P[:2, :2], R)
+    assert new.hits == 1 and new.sources == SOURCE_CAMERA

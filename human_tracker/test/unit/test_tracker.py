@@ -297,3 +297,23 @@ def test_batch_later_than_the_reorder_window_is_rejected_not_applied():
     results = tr.submit(camera(0.05, (2.0, 0.0)), VIEW)
     assert [r.status for r in results] == [REJECTED_OUT_OF_ORDER]
     assert tr.time == 0.1 and tr.tracks[0].sources == SOURCE_LIDAR
+
+
+def test_uncertain_track_is_deleted_by_covariance_growth_before_max_age():
+    tr = Tracker(TrackerParams(confirm_hits=1, sigma_a=20.0, max_age=5.0, tentative_max_age=5.0,
+                               max_position_std=0.5, **IMMEDIATE))
+    tr.submit(lidar(0.0, (2.0, 0.0)))
+    deleted = [d for k in range(1, 20) for d in tr.submit(lidar(0.1 * k))[0].deleted]
+    assert deleted == [(1, "covariance_growth")] and tr.tracks == []
+
+
+def test_filters_of_deleted_tracks_are_reused_by_new_tracks():
+    tr = Tracker(TrackerParams(confirm_hits=1, tentative_max_age=0.2, max_age=0.2, **IMMEDIATE))
+    tr.submit(lidar(0.0, (2.0, 0.0)))
+    first_filter = tr.tracks[0].kf
+    tr.submit(lidar(0.5))                               # the track expires
+    result = tr.submit(lidar(0.6, (-3.0, 1.0)))[0]
+    assert result.created == (2,) and tr.tracks[0].kf is first_filter
+    np.testing.assert_allclose(tr.tracks[0].x, [-3.0, 1.0, 0.0, 0.0])
+    tr.submit(lidar(0.7, (-3.0, 1.0)))
+    np.testing.assert_allclose(tr.confirmed()[0].position, [-3.0, 1.0], atol=1e-9)

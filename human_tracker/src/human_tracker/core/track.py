@@ -104,13 +104,19 @@ class Track:
     confidence : float
         Detection confidence, 0..1.
     params : TrackerParams
+    kf : KalmanFilter, optional
+        A filter to reuse (the tracker recycles those of deleted tracks under the numpy backend,
+        where nothing but ``x`` and ``P`` of a filter is ever written); a new one by default.
     """
 
     def __init__(self, track_id: int, position: np.ndarray, R: np.ndarray, stamp: float,
-                 source: int, confidence: float, params: TrackerParams) -> None:
+                 source: int, confidence: float, params: TrackerParams,
+                 kf: Optional[KalmanFilter] = None) -> None:
         self.track_id = int(track_id)
-        self.kf = KalmanFilter(dim_x=DIM_X, dim_z=DIM_Z)
-        self.kf.H = H.copy()
+        if kf is None:
+            kf = KalmanFilter(dim_x=DIM_X, dim_z=DIM_Z)
+            kf.H = H.copy()
+        self.kf = kf
         self.kf.x = np.array([[position[0]], [position[1]], [0.0], [0.0]])
         P = np.zeros((DIM_X, DIM_X))
         P[:DIM_Z, :DIM_Z] = R
@@ -186,8 +192,13 @@ class Track:
             return self._confidence
         return self._confidence * max(1.0 - self.camera_misses / limit, 0.0)
 
-    def record_hit(self, stamp: float, source: int, confidence: float) -> None:
-        """Bookkeeping after the filter was updated with a detection of ``source`` at ``stamp``."""
+    def record_hit(self, stamp: float, source: int, confidence: float,
+                   speed: Optional[float] = None) -> None:
+        """Bookkeeping after the filter was updated with a detection of ``source`` at ``stamp``.
+
+        ``speed`` (m/s), the filtered speed after the update when the caller has it, also updates
+        the static flag (:meth:`update_motion_state`).
+        """
         self.hits += 1
         self.misses = 0
         self.last_hit = float(stamp)
@@ -197,6 +208,8 @@ class Track:
             self.rejected = False
         a = self._params.confidence_smoothing
         self._confidence = (1.0 - a) * self._confidence + a * min(max(float(confidence), 0.0), 1.0)
+        if speed is not None:
+            self.update_motion_state(speed)
 
     def record_miss(self) -> None:
         """A sensor that should have seen the track did not."""
@@ -221,9 +234,10 @@ class Track:
         self.rejected = limit > 0 and self.camera_misses >= limit
         return self.rejected
 
-    def update_motion_state(self) -> None:
-        """Static/moving flag from the filtered speed with hysteresis."""
-        speed = math.hypot(self.kf.x[2, 0], self.kf.x[3, 0])
+    def update_motion_state(self, speed: Optional[float] = None) -> None:
+        """Static/moving flag with hysteresis from ``speed`` (m/s; default: the filter's speed)."""
+        if speed is None:
+            speed = math.hypot(self.kf.x[2, 0], self.kf.x[3, 0])
         if self.is_static and speed > self._params.static_speed_exit:
             self.is_static = False
         elif not self.is_static and speed < self._params.static_speed_enter:

@@ -25,13 +25,14 @@ import itertools
 import math
 from collections import Counter
 from dataclasses import dataclass
-from typing import List, Optional, Sequence, Tuple
+from typing import List, Optional, Tuple
 
 import numpy as np
 
-from human_tracker.core.association import associate, gate_threshold, mahalanobis_squared
-from human_tracker.core.motion_model import (DIM_Z, predict_many, process_noise,
-                                             transition_matrix, update_many)
+from human_tracker.core.association import (assign, gate_threshold, mahalanobis_squared,
+                                            mahalanobis_squared_inv)
+from human_tracker.core.motion_model import (DIM_Z, inverse_2x2, predict_in_place, predict_many,
+                                             process_noise, transition_matrix, update_many)
 from human_tracker.core.track import REJECTED_CAMERA_FALSE_POSITIVE, Track, TrackState, position_std
 from human_tracker.core.tracker_params import TrackerParams
 from human_tracker.core.types import SOURCE_CAMERA, SOURCE_LIDAR, DetectionBatch
@@ -164,6 +165,7 @@ class Tracker:
         self._queue: list = []                       # heap of (stamp, seq, batch, view)
         self._seq = itertools.count()
         self._newest: Optional[float] = None         # newest stamp submitted, s
+        self._spare_filters: list = []               # KalmanFilters of deleted tracks, for reuse
 
     # --- public API --------------------------------------------------------------------------
     def submit(self, batch: DetectionBatch, camera_view: Optional[CameraView] = None
@@ -237,8 +239,9 @@ class Tracker:
             return []
         if stamp is None or stamp <= self.time:
             return [t.snapshot(self.time) for t in tracks]
-        F, Q = self._model(stamp - self.time)
-        X, P = predict_many(self._X[rows], self._P[rows], F, Q)
+        dt = stamp - self.time
+        X, P = predict_many(self._X[rows], self._P[rows], transition_matrix(dt),
+                            process_noise(dt, self.params.sigma_a))
         return [t.snapshot(stamp, X[i], P[i]) for i, t in enumerate(tracks)
                 if stamp - t.last_hit <= self.params.max_age
                 and position_std(P[i]) <= self.params.max_position_std]
@@ -260,61 +263,86 @@ class Tracker:
         self.stats[f"rejected_{status}"] += 1
         return UpdateResult(stamp=float(batch.stamp), source=int(batch.source), status=status)
 
-    def _model(self, dt: float) -> Tuple[np.ndarray, np.ndarray]:
-        return transition_matrix(dt), process_noise(dt, self.params.sigma_a)
+    def _valid_detections(self, batch: DetectionBatch
+                          ) -> Tuple[np.ndarray, Optional[np.ndarray], np.ndarray]:
+        """Finite detections of the batch.
 
-    def _valid_detections(self, batch: DetectionBatch) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Finite detections of the batch: positions (M, 2), covariances (M, 2, 2), confidences."""
+        Returns
+        -------
+        (z, R_each, conf) : positions (M, 2) in m; their own covariances (M, 2, 2) in m^2 when
+        ``use_detection_covariance`` (else None: the sensor's R applies); confidences (M,).
+        """
         dets = batch.detections
         if not dets:
-            return np.zeros((0, 2)), np.zeros((0, 2, 2)), np.zeros(0)
-        xy = np.array([d.position[:DIM_Z] for d in dets])
+            return np.zeros((0, DIM_Z)), None, np.zeros(0)
+        xy = np.array([d.position for d in dets])[:, :DIM_Z]
         conf = np.array([d.confidence for d in dets], dtype=float)
-        valid = np.isfinite(xy).all(axis=1) & np.isfinite(conf)
-        if not valid.all():
-            self.stats["invalid_detections"] += int((~valid).sum())
-            dets = [d for d, ok in zip(dets, valid) if ok]
-            xy, conf = xy[valid], conf[valid]
-        R = np.broadcast_to(self._R[batch.source], (len(xy), DIM_Z, DIM_Z))
-        if self.params.use_detection_covariance:
-            R = R.copy()
-            for k, d in enumerate(dets):
-                if _is_covariance(d.covariance):
-                    R[k] = d.covariance
-                else:
-                    self.stats["invalid_detection_covariance"] += 1
+        if not math.isfinite(xy.sum() + conf.sum()):     # rare: find the bad ones
+            valid = np.isfinite(xy).all(axis=1) & np.isfinite(conf)
+            if not valid.all():
+                self.stats["invalid_detections"] += int((~valid).sum())
+                dets = [d for d, ok in zip(dets, valid) if ok]
+                xy, conf = xy[valid], conf[valid]
+        if not self.params.use_detection_covariance:
+            return xy, None, conf
+        R = np.empty((len(dets), DIM_Z, DIM_Z))
+        R[:] = self._R[batch.source]
+        for k, d in enumerate(dets):
+            if _is_covariance(d.covariance):
+                R[k] = d.covariance
+            else:
+                self.stats["invalid_detection_covariance"] += 1
         return xy, R, conf
 
     def _apply(self, batch: DetectionBatch, view: Optional[CameraView], status: str) -> UpdateResult:
         stamp = float(batch.stamp)
         source = int(batch.source)
-        z, R, conf = self._valid_detections(batch)
-        ignored = len(batch.detections) - len(z)
+        z, R_each, conf = self._valid_detections(batch)
         deleted: List[Tuple[int, str]] = []
         matched = 0
         rejected: List[int] = []
-        unmatched_dets = list(range(len(z)))
+        unmatched_dets = range(len(z))
         if self.tracks:
-            X, P = self._predict(stamp)
+            self._predict(stamp)
             # Expired tracks go before association: an old track must not absorb a new person.
-            X, P = self._delete_dead(stamp, X, P, deleted)
-        if self.tracks:
-            R_gate = R if self.params.use_detection_covariance else self._R[source]
-            d2 = mahalanobis_squared(X[:, :DIM_Z], P[:, :DIM_Z, :DIM_Z], z, R_gate)
-            assoc = associate(d2, self._gate)
-            unmatched_dets = assoc.unmatched_detections
-            if assoc.matches:
-                self._update(X, P, z, R, assoc.matches)
-                for ti, di in assoc.matches:
-                    track = self.tracks[ti]
-                    track.record_hit(stamp, source, conf[di])
-                    track.update_motion_state()     # prediction leaves velocity unchanged
-                matched = len(assoc.matches)
-            rejected = self._record_misses(assoc.unmatched_tracks, X, source, view)
-
+            self._delete_dead(stamp, deleted)
+        n = len(self.tracks)
+        if n:
+            X, P = self._X[:n], self._P[:n]
+            ti = di = ()
+            S_inv = None
+            if len(z):
+                if R_each is None:           # one R for the batch: one S^-1 per track
+                    S_inv = inverse_2x2(P[:, :DIM_Z, :DIM_Z] + self._R[source])
+                    d2 = mahalanobis_squared_inv(X[:, :DIM_Z], S_inv, z)
+                else:
+                    d2 = mahalanobis_squared(X[:, :DIM_Z], P[:, :DIM_Z, :DIM_Z], z, R_each)
+                ti, di = assign(d2, self._gate)
+            matched = len(ti)
+            hit_rows: List[int] = []
+            if matched:
+                V = self._update(ti, di, z, R_each, S_inv, source)[:, 2:]
+                # Prediction leaves the velocity unchanged: only updated tracks change speed.
+                speeds = np.hypot(V[:, 0], V[:, 1]).tolist()
+                hit_rows = ti.tolist()
+                tracks = self.tracks
+                for t, c, v in zip(hit_rows, conf[di].tolist(), speeds):
+                    tracks[t].record_hit(stamp, source, c, v)
+                if matched < len(z):
+                    taken = set(di.tolist())
+                    unmatched_dets = [d for d in range(len(z)) if d not in taken]
+                else:
+                    unmatched_dets = []
+            if matched < n:
+                hit = set(hit_rows)
+                rejected = self._record_misses([i for i in range(n) if i not in hit], X, source,
+                                               view)
         created = []
-        for di in unmatched_dets:
-            track = Track(self._next_id, z[di], R[di], stamp, source, conf[di], self.params)
+        R = self._R[source]
+        for d in unmatched_dets:
+            kf = self._spare_filters.pop() if self._spare_filters else None
+            track = Track(self._next_id, z[d], R if R_each is None else R_each[d], stamp, source,
+                          conf[d], self.params, kf)
             self._next_id += 1
             self._append(track)
             created.append(track.track_id)
@@ -323,7 +351,8 @@ class Tracker:
         self.stats["batches_applied"] += 1
         return UpdateResult(stamp=stamp, source=source, status=status, matched=matched,
                             created=tuple(created), deleted=tuple(deleted),
-                            rejected=tuple(rejected), ignored_detections=ignored)
+                            rejected=tuple(rejected),
+                            ignored_detections=len(batch.detections) - len(z))
 
     def _append(self, track: Track) -> None:
         n = len(self.tracks)
@@ -336,35 +365,41 @@ class Tracker:
         track.use_storage(self._X[n], self._P[n])
         self.tracks.append(track)
 
-    def _predict(self, stamp: float) -> Tuple[np.ndarray, np.ndarray]:
-        """Predict every track to ``stamp``; returns views of the stacked states, covariances."""
+    def _predict(self, stamp: float) -> None:
+        """Predict every track to ``stamp``, in place (the filters' own states)."""
         n = len(self.tracks)
         X, P = self._X[:n], self._P[:n]
-        F, Q = self._model(stamp - self.time)
+        dt = stamp - self.time
+        Q = process_noise(dt, self.params.sigma_a)
         if self.params.kalman_backend == "filterpy":
+            F = transition_matrix(dt)
             for i, t in enumerate(self.tracks):
                 t.predict(F, Q)                      # filterpy rebinds kf.x / kf.P ...
                 t.use_storage(X[i], P[i])            # ... so put them back into the rows
         else:
-            X[:], P[:] = predict_many(X, P, F, Q)
-        return X, P
+            predict_in_place(X, P, dt, Q)
 
-    def _update(self, X: np.ndarray, P: np.ndarray, z: np.ndarray, R: np.ndarray,
-                matches: Sequence[Tuple[int, int]]) -> None:
-        ti = [m[0] for m in matches]
-        di = [m[1] for m in matches]
+    def _update(self, ti: np.ndarray, di: np.ndarray, z: np.ndarray, R_each: Optional[np.ndarray],
+                S_inv: Optional[np.ndarray], source: int) -> np.ndarray:
+        """Update tracks ``ti`` with detections ``di`` (R: ``R_each`` or the sensor's).
+
+        Returns the updated states of those tracks, shape (len(ti), 4).
+        """
+        n = len(self.tracks)
+        X, P = self._X[:n], self._P[:n]
         if self.params.kalman_backend == "filterpy":
-            for t, d in zip(ti, di):
-                self.tracks[t].update(z[d], R[d])
+            for t, d in zip(ti.tolist(), di.tolist()):
+                self.tracks[t].update(z[d], self._R[source] if R_each is None else R_each[d])
                 self.tracks[t].use_storage(X[t], P[t])
-            return
-        X[ti], P[ti] = update_many(X[ti], P[ti], z[di], R[di])
+            return X[ti]
+        R = self._R[source] if R_each is None else R_each[di]
+        X[ti], P[ti] = x_new, _ = update_many(X[ti], P[ti], z[di], R,
+                                              None if S_inv is None else S_inv[ti])
+        return x_new
 
-    def _record_misses(self, unmatched: Sequence[int], X: np.ndarray, source: int,
+    def _record_misses(self, unmatched: List[int], X: np.ndarray, source: int,
                        view: Optional[CameraView]) -> List[int]:
-        """Count misses of the unmatched tracks; returns the ids rejected as false positives."""
-        if not unmatched:
-            return []
+        """Count misses of the unmatched tracks (rows); returns the ids rejected as false positives."""
         if source == SOURCE_LIDAR:
             # The scan covers the tracker's whole neighbourhood (its range is not modelled).
             for i in unmatched:
@@ -373,33 +408,45 @@ class Tracker:
         if view is None:
             return []
         rejected = []
-        inside = view.contains(X[list(unmatched), :DIM_Z])
-        for i, seen in zip(unmatched, inside):
-            if seen and self.tracks[i].record_camera_miss():
+        inside = view.contains(X[unmatched, :DIM_Z]).tolist()
+        for i in (i for i, seen in zip(unmatched, inside) if seen):
+            if self.tracks[i].record_camera_miss():
                 rejected.append(self.tracks[i].track_id)
                 self.stats[f"rejected_{REJECTED_CAMERA_FALSE_POSITIVE}"] += 1
         return rejected
 
-    def _delete_dead(self, stamp: float, X: np.ndarray, P: np.ndarray,
-                     deleted: List[Tuple[int, str]]) -> Tuple[np.ndarray, np.ndarray]:
-        """Drop tracks that must die at ``stamp``; returns X, P of the survivors."""
-        stds = position_std(P)
-        keep = []
+    def _delete_dead(self, stamp: float, deleted: List[Tuple[int, str]]) -> None:
+        """Drop the tracks that must die at ``stamp`` (appending (id, reason) to ``deleted``)."""
+        p = self.params
+        tracks = self.tracks
+        P = self._P[:len(tracks)]
+        # Cheap pre-selection, exact decision by Track.deletion_reason: an age beyond the smaller
+        # of the two max ages, or a position variance that may exceed the limit (Gershgorin: the
+        # largest eigenvalue of the xy block is at most max(Pxx, Pyy) + |Pxy|).
+        min_age = min(p.max_age, p.tentative_max_age)
+        bound = np.maximum(P[:, 0, 0], P[:, 1, 1]) + np.abs(P[:, 0, 1])
+        limit = p.max_position_std ** 2 * (1.0 - 1e-9)
+        suspects = set(np.flatnonzero(bound > limit).tolist()) if bound.max() > limit else ()
+        dead = []
+        for i, t in enumerate(tracks):
+            if stamp - t.last_hit > min_age or i in suspects:
+                reason = t.deletion_reason(stamp)
+                if reason is not None:
+                    dead.append(i)
+                    deleted.append((t.track_id, reason))
+                    self.stats[f"deleted_{reason}"] += 1
+        if not dead:
+            return
+        if self.params.kalman_backend == "numpy":   # only x, P of these filters were written
+            self._spare_filters.extend(tracks[i].kf for i in dead)
+        keep = np.ones(len(tracks), dtype=bool)
+        keep[dead] = False
+        m = len(tracks) - len(dead)
+        self._X[:m], self._P[:m] = self._X[:len(tracks)][keep], P[keep]   # compact (copies first)
+        self.tracks = [t for t, k in zip(tracks, keep.tolist()) if k]
         for i, t in enumerate(self.tracks):
-            reason = t.deletion_reason(stamp, stds[i])
-            if reason is None:
-                keep.append(i)
-            else:
-                deleted.append((t.track_id, reason))
-                self.stats[f"deleted_{reason}"] += 1
-        if len(keep) < len(self.tracks):
-            m = len(keep)
-            self._X[:m], self._P[:m] = X[keep], P[keep]      # compact; fancy index copies first
-            self.tracks = [self.tracks[i] for i in keep]
-            for i, t in enumerate(self.tracks):
-                t.kf.x, t.kf.P = self._X[i][:, None], self._P[i]
-            X, P = self._X[:m], self._P[:m]
-        return X, P
+            t.kf.x, t.kf.P = self._X[i][:, None], self._P[i]
+
 
 def _is_covariance(C: np.ndarray) -> bool:
     """Finite, symmetric, positive definite 2x2."""

@@ -1,0 +1,338 @@
+"""Fused vs LiDAR-only vs camera-only tracking on social_sim scenarios, without ROS.
+
+One :class:`social_sim.core.simulation.Simulation` run feeds three trackers side by side: the
+simulated LD19 scans go through the leg detector core (``LegDetector``) and the emulated camera
+frames (``CameraFrame.to_detection_batch``, optical frame) go in as they are, both transformed into
+``map`` with the simulated robot pose at their own stamps (``Scan.laser_pose``,
+``CameraFrame.camera_pose``) and the scenario's sensor mounts. ``fused`` gets both sensors,
+``lidar_only`` the scans, ``camera_only`` the frames. Batches are ``submit``-ted, so the reorder
+buffer absorbs the camera latency as in the node.
+
+At every scan (10 Hz by default) the confirmed tracks, predicted to that instant, are scored
+against ``sim.people()`` (all pedestrians of the scenario, also those no sensor can see):
+CLEAR-MOT and precision/recall at ``match_distance`` and the position RMSE of matched pairs
+(:mod:`human_tracker.core.mot_metrics`).
+
+The tracker's camera model (horizontal FoV, range band) is set to the simulated camera's, so the
+false-positive correction expects the camera to see exactly where the emulated one can.
+"""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Dict, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import yaml
+
+from human_tracker.core.mot_metrics import MotEvaluator, MotSummary
+from human_tracker.core.params import from_mapping
+from human_tracker.core.tracker import CameraView, Tracker
+from human_tracker.core.tracker_params import TrackerParams
+from human_tracker.core.transform_buffer import RigidTransform, transform_batch
+from human_tracker.core.types import SOURCE_CAMERA, SOURCE_LIDAR, DetectionBatch
+from social_sim.core.scenario import Scenario, load_scenario
+from social_sim.core.simulation import Simulation
+
+#: Frame the trackers run in and the ground truth is given in.
+FIXED_FRAME = "map"
+#: Frame of the leg detections (social_sim's laser frame).
+LASER_FRAME = "laser"
+#: The three configurations compared, with the sources each one is fed.
+RUNS: Dict[str, Tuple[int, ...]] = {"fused": (SOURCE_LIDAR, SOURCE_CAMERA),
+                                    "lidar_only": (SOURCE_LIDAR,),
+                                    "camera_only": (SOURCE_CAMERA,)}
+#: Robot behaviours: drive to the scenario goal, or stand at the start.
+DRIVE_MODES = ("goal", "stand")
+
+#: Axes of the optical frame (z forward, x right, y down) as columns in camera_link (x forward,
+#: y left, z up).
+_OPTICAL_IN_LINK = np.array([[0.0, 0.0, 1.0],
+                             [-1.0, 0.0, 0.0],
+                             [0.0, -1.0, 0.0]])
+
+#: A leg detector as a function: simulated scan -> LiDAR batch in the laser frame (None: unusable).
+LegDetectFn = Callable[[object], Optional[DetectionBatch]]
+
+
+def planar_transform(pose: Sequence[float], z: float, parent: str, child: str) -> RigidTransform:
+    """Transform of a z-up frame at planar pose (x, y, yaw) (m, m, rad) and height ``z`` (m)."""
+    x, y, yaw = (float(v) for v in pose)
+    c, s = math.cos(yaw), math.sin(yaw)
+    rotation = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    return RigidTransform(rotation, np.array([x, y, float(z)]), parent, child)
+
+
+def laser_to_map(laser_pose: Sequence[float], mount_z: float) -> RigidTransform:
+    """``laser -> map`` from the laser pose in map (``Scan.laser_pose``) and scan height (m)."""
+    return planar_transform(laser_pose, mount_z, FIXED_FRAME, LASER_FRAME)
+
+
+def optical_to_map(camera_pose: Sequence[float], mount_z: float, optical_frame: str
+                   ) -> RigidTransform:
+    """``optical -> map`` from the camera_link pose in map (``CameraFrame.camera_pose``).
+
+    The optical axis is horizontal (social_sim models no pitch); ``mount_z``: camera height, m.
+    """
+    link = planar_transform(camera_pose, mount_z, FIXED_FRAME, "camera_link")
+    return link.compose(RigidTransform(_OPTICAL_IN_LINK, np.zeros(3), "camera_link", optical_frame))
+
+
+@dataclass(frozen=True)
+class GoalController:
+    """Drives the simulated robot straight to a goal: turn towards it, slow when facing away.
+
+    Attributes
+    ----------
+    goal : tuple of float
+        (x, y) in map, m.
+    max_speed : float
+        Forward speed, m/s.
+    max_turn : float
+        Largest turn rate, rad/s.
+    heading_gain : float
+        Turn rate per rad of heading error, 1/s.
+    tolerance : float
+        Stops within this distance of the goal, m.
+    """
+
+    goal: Tuple[float, float]
+    max_speed: float = 0.5
+    max_turn: float = 1.0
+    heading_gain: float = 1.5
+    tolerance: float = 0.3
+
+    def __call__(self, sim: Simulation) -> Tuple[float, float]:
+        s = sim.robot.state
+        dx, dy = self.goal[0] - s.x, self.goal[1] - s.y
+        if math.hypot(dx, dy) < self.tolerance:
+            return 0.0, 0.0
+        error = (math.atan2(dy, dx) - s.yaw + math.pi) % (2.0 * math.pi) - math.pi
+        turn = max(-self.max_turn, min(self.max_turn, self.heading_gain * error))
+        return self.max_speed * max(0.0, math.cos(error)), turn
+
+
+@dataclass(frozen=True)
+class ModelInfo:
+    """Which leg classifier file was used (it changes when the model is retrained)."""
+
+    path: str
+    size_bytes: int
+    modified: str          # local time of the file's mtime, ISO 8601
+    sha256: str            # first 12 hex digits
+
+    @classmethod
+    def of(cls, path: Union[str, Path]) -> "ModelInfo":
+        p = Path(path)
+        digest = hashlib.sha256(p.read_bytes()).hexdigest()[:12]
+        return cls(str(p), p.stat().st_size,
+                   time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(p.stat().st_mtime)), digest)
+
+
+@dataclass
+class ScenarioResult:
+    """Scores and trajectories of one scenario.
+
+    Attributes
+    ----------
+    name : str
+        Scenario name.
+    duration : float
+        Simulated time, s.
+    drive : str
+        One of :data:`DRIVE_MODES`.
+    summaries : dict of str to MotSummary
+        Per run (keys of :data:`RUNS` that were run).
+    truth : dict of int to list of (t, x, y)
+        True paths in map (s, m, m).
+    tracks : dict of str to dict of int to list of (t, x, y)
+        Confirmed tracks per run at the scoring instants.
+    tracker_stats : dict of str to dict
+        ``Tracker.stats`` per run.
+    counts : dict of str to int
+        Scans, camera frames, LiDAR and camera detections, scans the leg detector refused.
+    robot_path : list of (t, x, y)
+    """
+
+    name: str
+    duration: float
+    drive: str
+    summaries: Dict[str, MotSummary]
+    truth: Dict[int, List[Tuple[float, float, float]]]
+    tracks: Dict[str, Dict[int, List[Tuple[float, float, float]]]]
+    tracker_stats: Dict[str, dict]
+    counts: Dict[str, int]
+    robot_path: List[Tuple[float, float, float]] = field(default_factory=list)
+
+
+def load_params(path: Optional[Union[str, Path]], cls):
+    """Dataclass ``cls`` from the keys of YAML ``path`` it knows (other keys, e.g. node-only ones,
+    ignored; unknown values checked by ``validate``); defaults when ``path`` is None."""
+    if path is None:
+        return cls()
+    data = yaml.safe_load(Path(path).read_text()) or {}
+    names = {f.name for f in dataclasses.fields(cls)}
+    return from_mapping(cls, {k: v for k, v in data.items() if k in names}, str(path))
+
+
+def make_leg_detector(config: Optional[Union[str, Path]] = None
+                      ) -> Tuple[LegDetectFn, ModelInfo]:
+    """The leg detector core (parameters from ``config``, model from it or the package's own).
+
+    Returns
+    -------
+    (detect, model) : function of a social_sim ``Scan`` giving a LiDAR DetectionBatch in the laser
+    frame (None when the detector refuses the scan), and the model file used.
+
+    Raises
+    ------
+    human_tracker.core.leg_classifier.LegModelError
+        The model is missing or does not load.
+    """
+    from human_tracker.core.leg_classifier import LegClassifier, default_model_path
+    from human_tracker.core.leg_detector import LegDetector, Scan as LegScan
+    from human_tracker.core.leg_params import LegDetectorParams
+
+    params = load_params(config, LegDetectorParams)
+    model = Path(params.model_path) if params.model_path else default_model_path()
+    detector = LegDetector(params, LegClassifier(model, threads=params.inference_threads))
+
+    def detect(scan) -> Optional[DetectionBatch]:
+        n = len(scan.ranges)
+        result = detector.detect(LegScan(
+            ranges=scan.ranges, angle_min=scan.angle_min,
+            angle_max=scan.angle_min + scan.angle_increment * (n - 1),
+            angle_increment=scan.angle_increment, range_min=scan.range_min,
+            range_max=scan.range_max))
+        if result.problem is not None:
+            return None
+        return DetectionBatch(scan.stamp, LASER_FRAME, SOURCE_LIDAR, list(result.people))
+    return detect, ModelInfo.of(model)
+
+
+def tracker_params_for(scenario: Scenario, params: TrackerParams) -> TrackerParams:
+    """``params`` with the camera model (FoV, range band) of the scenario's simulated camera."""
+    cam = scenario.camera
+    hfov = math.degrees(cam.horizontal_fov)
+    return dataclasses.replace(params, camera_hfov_deg=hfov,
+                               camera_fov_margin_deg=min(params.camera_fov_margin_deg, hfov / 4.0),
+                               camera_min_range=cam.min_range, camera_max_range=cam.max_range)
+
+
+def evaluate_scenario(scenario: Union[str, Path, Scenario], duration: Optional[float] = None,
+                      seed: Optional[int] = None, drive: str = "goal",
+                      params: TrackerParams = TrackerParams(),
+                      leg_detector: Optional[LegDetectFn] = None, match_distance: float = 0.3,
+                      progress: Optional[Callable[[float], None]] = None) -> ScenarioResult:
+    """Simulate one scenario and score the three tracker configurations.
+
+    Parameters
+    ----------
+    scenario : path or Scenario
+        Scenario YAML (social_sim schema) or a loaded scenario.
+    duration : float, optional
+        Simulated seconds (default: the scenario's ``time_limit``).
+    seed : int, optional
+        Overrides the scenario's seed.
+    drive : str
+        ``goal``: :class:`GoalController` to the scenario's goal (stands still without one);
+        ``stand``: the robot never moves.
+    params : TrackerParams
+        Tracker parameters (camera model replaced by the simulated camera's, see
+        :func:`tracker_params_for`).
+    leg_detector : callable, optional
+        From :func:`make_leg_detector`; without it only ``camera_only`` runs.
+    match_distance : float
+        Track-to-truth match distance, m.
+    progress : callable, optional
+        Called with the simulated seconds advanced after every step (e.g. a tqdm bar's ``update``).
+    """
+    if drive not in DRIVE_MODES:
+        raise ValueError(f"drive must be one of {DRIVE_MODES}, got {drive!r}")
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(str(scenario))
+    sim = Simulation(scenario, seed=seed)
+    params = tracker_params_for(scenario, params)
+    names = list(RUNS) if leg_detector is not None else ["camera_only"]
+    trackers = {n: Tracker(params) for n in names}
+    evaluators = {n: MotEvaluator(match_distance) for n in names}
+    tracks: Dict[str, Dict[int, list]] = {n: {} for n in names}
+    truth: Dict[int, list] = {}
+    robot_path: list = []
+    counts = dict(scans=0, camera_frames=0, lidar_detections=0, camera_detections=0,
+                  scans_refused=0)
+    controller = None
+    if drive == "goal" and scenario.robot_goal is not None:
+        controller = GoalController(tuple(scenario.robot_goal[:2]),
+                                    max_speed=min(0.5, scenario.robot.max_linear_speed))
+    lidar_z, cam_z = scenario.lidar.mount_z, scenario.camera.mount_z
+
+    def feed(batch: DetectionBatch, transform: RigidTransform, view: Optional[CameraView]) -> None:
+        fixed = transform_batch(batch, transform, FIXED_FRAME)
+        for n in names:
+            if batch.source in RUNS[n]:
+                trackers[n].submit(fixed, view)
+
+    for out in sim.run(duration, controller):
+        for frame in out.camera_frames:
+            batch = frame.to_detection_batch()
+            T = optical_to_map(frame.camera_pose, cam_z, batch.frame_id)
+            counts["camera_frames"] += 1
+            counts["camera_detections"] += len(batch.detections)
+            feed(batch, T, CameraView.from_optical_frame(T.rotation, T.translation, params))
+        for scan in out.scans:
+            counts["scans"] += 1
+            if leg_detector is not None:
+                batch = leg_detector(scan)
+                if batch is None:
+                    counts["scans_refused"] += 1
+                else:
+                    counts["lidar_detections"] += len(batch.detections)
+                    feed(batch, laser_to_map(scan.laser_pose, lidar_z), None)
+            _score(sim, out.time, trackers, evaluators, tracks, truth)
+            s = sim.robot.state
+            robot_path.append((out.time, s.x, s.y))
+        if progress is not None:
+            progress(sim.dt)
+    return ScenarioResult(name=scenario.name, duration=sim.time, drive=drive,
+                          summaries={n: e.summary() for n, e in evaluators.items()},
+                          truth=truth, tracks=tracks,
+                          tracker_stats={n: dict(t.stats) for n, t in trackers.items()},
+                          counts=counts, robot_path=robot_path)
+
+
+def _score(sim: Simulation, now: float, trackers: Dict[str, Tracker],
+           evaluators: Dict[str, MotEvaluator], tracks: Dict[str, Dict[int, list]],
+           truth: Dict[int, list]) -> None:
+    """One ground-truth frame: every run's confirmed tracks at ``now`` against ``sim.people()``."""
+    people = sim.people()
+    ids = [int(i) for i in people.ids]
+    for pid, p in zip(ids, people.positions):
+        truth.setdefault(pid, []).append((now, float(p[0]), float(p[1])))
+    for name, tracker in trackers.items():
+        confirmed = tracker.confirmed(now)
+        xy = np.array([t.position for t in confirmed]).reshape(-1, 2)
+        evaluators[name].add_frame(ids, people.positions, [t.track_id for t in confirmed], xy)
+        for t, p in zip(confirmed, xy):
+            tracks[name].setdefault(t.track_id, []).append((now, float(p[0]), float(p[1])))
+
+
+def results_table(results: Sequence[ScenarioResult]) -> str:
+    """Markdown table: one row per scenario and run."""
+    lines = ["| scenario | run | RMSE (m) | MOTA | MOTP (m) | ID sw. | precision | recall | "
+             "matches / true |",
+             "|---|---|---|---|---|---|---|---|---|"]
+
+    def num(v: float) -> str:
+        return "–" if not math.isfinite(v) else f"{v:.3f}"
+
+    for r in results:
+        for run, s in r.summaries.items():
+            lines.append(f"| {r.name} | {run} | {num(s.rmse)} | {num(s.mota)} | {num(s.motp)} | "
+                         f"{s.id_switches} | {num(s.precision)} | {num(s.recall)} | "
+                         f"{s.num_matches} / {s.num_objects} |")
+    return "\n".join(lines)
