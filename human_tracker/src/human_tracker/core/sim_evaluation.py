@@ -227,7 +227,8 @@ def evaluate_scenario(scenario: Union[str, Path, Scenario], duration: Optional[f
                       seed: Optional[int] = None, drive: str = "goal",
                       params: TrackerParams = TrackerParams(),
                       leg_detector: Optional[LegDetectFn] = None, match_distance: float = 0.3,
-                      progress: Optional[Callable[[float], None]] = None) -> ScenarioResult:
+                      progress: Optional[Callable[[float], None]] = None,
+                      truth_range: float = math.inf) -> ScenarioResult:
     """Simulate one scenario and score the three tracker configurations.
 
     Parameters
@@ -250,6 +251,10 @@ def evaluate_scenario(scenario: Union[str, Path, Scenario], duration: Optional[f
         Track-to-truth match distance, m.
     progress : callable, optional
         Called with the simulated seconds advanced after every step (e.g. a tqdm bar's ``update``).
+    truth_range : float
+        Only people within this distance of the robot (m) are ground truth, and only tracks within
+        ``truth_range + match_distance`` are scored; ``inf`` scores everybody everywhere (people
+        behind walls or 15 m away count as misses then).
     """
     if drive not in DRIVE_MODES:
         raise ValueError(f"drive must be one of {DRIVE_MODES}, got {drive!r}")
@@ -293,7 +298,7 @@ def evaluate_scenario(scenario: Union[str, Path, Scenario], duration: Optional[f
                 else:
                     counts["lidar_detections"] += len(batch.detections)
                     feed(batch, laser_to_map(scan.laser_pose, lidar_z), None)
-            _score(sim, out.time, trackers, evaluators, tracks, truth)
+            _score(sim, out.time, trackers, evaluators, tracks, truth, truth_range, match_distance)
             s = sim.robot.state
             robot_path.append((out.time, s.x, s.y))
         if progress is not None:
@@ -307,16 +312,22 @@ def evaluate_scenario(scenario: Union[str, Path, Scenario], duration: Optional[f
 
 def _score(sim: Simulation, now: float, trackers: Dict[str, Tracker],
            evaluators: Dict[str, MotEvaluator], tracks: Dict[str, Dict[int, list]],
-           truth: Dict[int, list]) -> None:
-    """One ground-truth frame: every run's confirmed tracks at ``now`` against ``sim.people()``."""
+           truth: Dict[int, list], truth_range: float = math.inf, match_distance: float = 0.3) -> None:
+    """One ground-truth frame: every run's confirmed tracks at ``now`` against ``sim.people()``,
+    both restricted to ``truth_range`` of the robot (tracks with a ``match_distance`` margin)."""
     people = sim.people()
-    ids = [int(i) for i in people.ids]
-    for pid, p in zip(ids, people.positions):
+    robot = np.array([sim.robot.state.x, sim.robot.state.y])
+    positions = np.asarray(people.positions, dtype=float).reshape(-1, 2)
+    near = np.linalg.norm(positions - robot, axis=1) <= truth_range
+    ids = [int(i) for i, k in zip(people.ids, near) if k]
+    positions = positions[near]
+    for pid, p in zip(ids, positions):
         truth.setdefault(pid, []).append((now, float(p[0]), float(p[1])))
     for name, tracker in trackers.items():
-        confirmed = tracker.confirmed(now)
+        confirmed = [t for t in tracker.confirmed(now)
+                     if np.linalg.norm(np.asarray(t.position[:2]) - robot) <= truth_range + match_distance]
         xy = np.array([t.position for t in confirmed]).reshape(-1, 2)
-        evaluators[name].add_frame(ids, people.positions, [t.track_id for t in confirmed], xy)
+        evaluators[name].add_frame(ids, positions, [t.track_id for t in confirmed], xy)
         for t, p in zip(confirmed, xy):
             tracks[name].setdefault(t.track_id, []).append((now, float(p[0]), float(p[1])))
 
