@@ -31,6 +31,7 @@ help:
 	@echo "make demo    run the headless demo (GUI=1 also opens rviz)"
 	@echo "make test    build and run every pytest, gtest and rostest"
 	@echo "make bench   print the benchmark tables"
+	@echo "make soak    30-minute crowd soak run (SOAK_MINUTES=1 for a check)"
 	@echo "make setup   install Debian packages and the Python venv only"
 	@echo "make build   setup + catkin build (Release)"
 
@@ -86,6 +87,11 @@ demo: build $(if $(filter 1,$(GUI)),setup-gui)
 
 bench: build
 	@BUILD=$(BUILD) DEVEL=$(DEVEL) tools/run_bench.sh
+
+# 30-minute crowd run (not part of `make test`): node liveness, memory growth, deadline misses.
+SOAK_MINUTES ?= 30
+soak: build
+	@set +u; source $(DEVEL)/setup.bash; set -u; rosrun social_eval soak --minutes $(SOAK_MINUTES)
 
 clean:
 	rm -rf $(BUILD) $(DEVEL) $(STAMPS)

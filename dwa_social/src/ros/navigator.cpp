@@ -1,9 +1,11 @@
 #include "dwa_social/ros/navigator.h"
 
+#include <chrono>
 #include <cmath>
 
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
+#include <std_msgs/Float64.h>
 #include <std_msgs/Float64MultiArray.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -72,6 +74,7 @@ Navigator::Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
   local_plan_pub_ = pnh_.advertise<nav_msgs::Path>("local_plan", 1);
   candidates_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("candidate_trajectories", 1);
   scores_pub_ = pnh_.advertise<std_msgs::Float64MultiArray>("critic_scores", 1);
+  cycle_time_pub_ = pnh_.advertise<std_msgs::Float64>("cycle_time", 10);
   action_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
   odom_sub_ = nh_.subscribe("odom", 10, &Navigator::odomCallback, this);
   scan_sub_ = nh_.subscribe("scan", 10, &Navigator::scanCallback, this);
@@ -320,6 +323,25 @@ void Navigator::publishZero()
 
 core::PlanResult Navigator::controlOnce(bool first_cycle)
 {
+  // Wall-clock duration of the cycle on ~cycle_time (s); a cycle longer than the control period is a
+  // deadline miss (counted, throttled warning).
+  struct CycleTimer
+  {
+    Navigator& nav;
+    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+    ~CycleTimer()
+    {
+      std_msgs::Float64 msg;
+      msg.data = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      nav.cycle_time_pub_.publish(msg);
+      if (msg.data > 1.0 / nav.params_.controller_frequency)
+      {
+        ++nav.deadline_misses_;
+        ROS_WARN_THROTTLE(10.0, "navigator: control cycle took %.1f ms > period %.1f ms (%lu misses so far)",
+                          1e3 * msg.data, 1e3 / nav.params_.controller_frequency, nav.deadline_misses_);
+      }
+    }
+  } timer{ *this };
   core::PlanResult result;
   result.status = core::PlanStatus::kInvalidInput;
   geometry_msgs::PoseStamped robot;

@@ -74,6 +74,8 @@ private:
   std::unique_ptr<dynamic_reconfigure::Server<dwa_social::DWASocialConfig>> reconfigure_;
 
   ros::Publisher cmd_pub_, global_plan_pub_, local_plan_pub_, candidates_pub_, scores_pub_, action_goal_pub_;
+  ros::Publisher cycle_time_pub_;  // ~cycle_time, std_msgs/Float64, s
+  unsigned long deadline_misses_ = 0;
   ros::Subscriber odom_sub_, scan_sub_, simple_goal_sub_, people_sub_;
 
   mutable std::mutex state_mutex_;  // odom / scan state from subscriber threads

@@ -1,0 +1,27 @@
+# Thresholds of the social metrics of social_eval (run_scenarios, the episode recorder and the
+# rostests). Mirrors social_eval.core.eval_params.EvalParams key for key; a unit test checks the
+# defaults. Unknown keys or out-of-range values are refused with the key named. The personal-space
+# model itself is read from config/social_layer.yaml (the same parameters the costmaps use).
+
+# intrusion_cost_threshold: personal-space cost at the robot centre from which a step counts as a
+# personal-space intrusion (the cost the social layer would put there, max over people; 254 inside a
+# body radius). 64 = a quarter of the amplitude, reached 0.82 m from a standing person (sigma_static
+# 0.5 m): 0.42 m between the robot's and the person's boundaries, the inner edge of Hall's personal
+# zone. cost units, [1, 254]. Default 64.
+intrusion_cost_threshold: 64.0
+# discomfort_distance: a step whose robot-person boundary distance (centre distance - robot radius -
+# person body radius, both from the scenario) is below this counts for the discomfort frequency.
+# m, > 0. Default 0.2.
+discomfort_distance: 0.2
+# goal_tolerance: the robot's true (simulated) position must end this close to the goal for a
+# success (the navigator's own xy_goal_tolerance is 0.15 m in odom). m, > 0. Default 0.3.
+goal_tolerance: 0.3
+# omega_deadband: commanded |omega| below this counts as straight, not as a sign, when counting
+# omega sign flips. rad/s, >= 0. Default 0.05.
+omega_deadband: 0.05
+# stop_on_collision: end the episode at the first contact (wall, clutter or person). bool.
+# Default true.
+stop_on_collision: true
+# time_limit: simulated seconds an episode may take; 0 = the scenario's time_limit. s, >= 0.
+# Default 0.
+time_limit: 0.0

@@ -1,0 +1,48 @@
+<!-- The whole system in the built-in simulated world:
+       social_sim (clock, TF, /odom, /scan, /map, /camera_people = camera emulation, /sim/* ground truth)
+       -> human_tracker leg_detector (/scan -> /legs) + fusion (/legs + /camera_people -> /people, odom)
+       -> dwa_social navigator (action move_base, cmd_vel) with the social layer in both costmaps.
+     roslaunch launch/sim_demo.launch scenario:=$(rospack find social_sim)/worlds/crossing_person.yaml rviz:=true
+     Send a goal with rviz's "2D Nav Goal" (move_base_simple/goal) or the move_base action;
+     social_eval's run_scenarios sends the scenario's goal and records the episode.
+     The simulator starts (through social_eval's start_gate) only once the nodes in `start_after` are
+     registered, so a scenario's timing does not depend on how long the others take to load. -->
+<launch>
+  <arg name="scenario" default="$(find social_sim)/worlds/corridor_standing_person.yaml" doc="scenario YAML"/>
+  <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0 = as fast as possible"/>
+  <arg name="seed" default="-1" doc="random seed; -1 = the scenario's"/>
+  <arg name="social" default="true" doc="false: the social layer is disabled in both costmaps (ablation)"/>
+  <arg name="use_tracker" default="true"
+       doc="false: no leg detector / fusion; the social layer draws the ground truth /sim/people"/>
+  <arg name="rviz" default="false" doc="open rviz with config/sim_demo.rviz"/>
+  <arg name="start_after" default="$(eval '/navigator /leg_detector /fusion' if use_tracker else '/navigator')"
+       doc="nodes that must be registered before the simulator (the clock) starts"/>
+  <arg name="exit_at_time_limit" default="false" doc="stop the simulator at the scenario's time limit"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <node pkg="social_sim" type="simulator" name="simulator" output="screen" required="true"
+        launch-prefix="rosrun social_eval start_gate $(arg start_after) --">
+    <rosparam command="load" file="$(find social_sim)/config/simulator.yaml"/>
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="exit_at_time_limit" value="$(arg exit_at_time_limit)"/>
+  </node>
+
+  <include if="$(arg use_tracker)" file="$(dirname)/human_tracker.launch">
+    <arg name="use_pose_detector" value="false"/>  <!-- the simulator emulates its /camera_people -->
+    <arg name="scan_topic" value="scan"/>
+    <arg name="camera_people_topic" value="camera_people"/>
+    <arg name="people_topic" value="people"/>
+    <arg name="fixed_frame" value="odom"/>
+  </include>
+
+  <include file="$(find social_eval)/launch/social_navigation.launch">
+    <arg name="social" value="$(arg social)"/>
+    <arg name="people_topic" value="$(eval '/people' if use_tracker else '/sim/people')"/>
+    <arg name="markers" value="$(arg rviz)"/>
+  </include>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../config/sim_demo.rviz"/>
+</launch>

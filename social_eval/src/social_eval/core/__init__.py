@@ -1,0 +1,1 @@
+"""ROS-free evaluation core: personal-space port, episode data, metrics, report, plots."""

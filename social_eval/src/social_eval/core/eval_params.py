@@ -1,0 +1,69 @@
+"""Thresholds of the social metrics (config/social_eval.yaml mirrors this dataclass key for key)."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Union
+
+import yaml
+
+from human_tracker.core.params import ParameterError, from_mapping, require
+
+
+@dataclass(frozen=True)
+class EvalParams:
+    """How an episode is judged.
+
+    Attributes
+    ----------
+    intrusion_cost_threshold : float
+        Personal-space cost (0..254) at the robot centre from which a step counts as an intrusion.
+        64 (a quarter of the amplitude) is reached 0.82 m from a standing person with the default
+        sigma_static 0.5 m, i.e. 0.42 m between the robot's and the person's boundaries: the inner
+        edge of Hall's personal zone (0.45 m).
+    discomfort_distance : float
+        m; a step whose robot-person boundary distance (centre distance - robot radius - person body
+        radius) is below this counts for the discomfort frequency.
+    goal_tolerance : float
+        m; the robot's true position must end this close to the goal for a success.
+    omega_deadband : float
+        rad/s; commanded |omega| below this is "straight" and does not count as a sign.
+    stop_on_collision : bool
+        End the episode at the first contact (else it runs on to the goal or the time limit).
+    time_limit : float
+        s of simulated time; 0 takes the scenario's ``time_limit``.
+    """
+
+    intrusion_cost_threshold: float = 64.0
+    discomfort_distance: float = 0.2
+    goal_tolerance: float = 0.3
+    omega_deadband: float = 0.05
+    stop_on_collision: bool = True
+    time_limit: float = 0.0
+
+    def validate(self) -> None:
+        """Raise ParameterError naming the key on a bad value."""
+        require(1.0 <= self.intrusion_cost_threshold <= 254.0, "intrusion_cost_threshold",
+                f"must be in [1, 254], got {self.intrusion_cost_threshold}")
+        for name in ("discomfort_distance", "goal_tolerance"):
+            value = getattr(self, name)
+            require(math.isfinite(value) and value > 0.0, name, f"must be > 0 m, got {value}")
+        require(math.isfinite(self.omega_deadband) and self.omega_deadband >= 0.0, "omega_deadband",
+                f"must be >= 0 rad/s, got {self.omega_deadband}")
+        require(math.isfinite(self.time_limit) and self.time_limit >= 0.0, "time_limit",
+                f"must be >= 0 s, got {self.time_limit}")
+
+
+def load_eval_params(path: Union[str, Path]) -> EvalParams:
+    """Read config/social_eval.yaml; raises ParameterError naming the file or the key."""
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as exc:
+        raise ParameterError(f"{path}: cannot read evaluation parameters: {exc}") from None
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise ParameterError(f"{path}: expected a mapping of evaluation parameters")
+    return from_mapping(EvalParams, data, str(path))

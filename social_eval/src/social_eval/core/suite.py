@@ -1,0 +1,54 @@
+"""A scenario suite's evaluation: metrics of every trace, the report and the plots of one run directory.
+
+ROS-free: the traces come from files (written by the episode recorder), the scenario YAMLs are read
+with social_sim's loader only for the walls drawn in the plots.
+"""
+from __future__ import annotations
+
+from collections import OrderedDict
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from social_eval.core.episode import EpisodeTrace
+from social_eval.core.eval_params import EvalParams
+from social_eval.core.metrics import EpisodeMetrics, compute_metrics
+from social_eval.core.personal_space import PersonalSpaceParams
+from social_eval.core.plots import plot_distances, plot_paths
+from social_eval.core.report import write_report
+
+
+def scenario_walls(path: Path) -> Optional[np.ndarray]:
+    """Wall and clutter segments (M, 2, 2) of a scenario, m in map; None when it cannot be read."""
+    from social_sim.core.scenario import load_scenario  # ROS-free
+    try:
+        world = load_scenario(path).world
+    except (OSError, ValueError):
+        return None
+    return np.stack([world.seg_a, world.seg_b], axis=1)
+
+
+def group_for_plots(traces: Sequence[EpisodeTrace]) -> "OrderedDict[Tuple[str, int], List[EpisodeTrace]]":
+    """Traces of the same scenario and seed (the variants to compare), in first-seen order."""
+    groups: "OrderedDict[Tuple[str, int], List[EpisodeTrace]]" = OrderedDict()
+    for trace in traces:
+        groups.setdefault((trace.info.scenario, trace.info.seed), []).append(trace)
+    return groups
+
+
+def evaluate_run(directory: Path, traces: Sequence[EpisodeTrace], space: PersonalSpaceParams,
+                 params: EvalParams, walls: Dict[str, Optional[np.ndarray]], meta: Dict[str, Any],
+                 plots: bool = True) -> Tuple[List[EpisodeMetrics], str]:
+    """Metrics, ``results.json``, ``table.md`` and PNGs (``paths_<scenario>_seed<k>.png``,
+    ``distance_<scenario>_seed<k>.png``) in ``directory``; returns (metrics, markdown table)."""
+    metrics = [compute_metrics(t, space, params) for t in traces]
+    _, _, table = write_report(directory, metrics, meta)
+    if plots:
+        for (scenario, seed), group in group_for_plots(traces).items():
+            title = f"{scenario}, seed {seed}"
+            plot_paths(directory / f"paths_{scenario}_seed{seed}.png", group, space,
+                       params.intrusion_cost_threshold, walls.get(scenario), title)
+            plot_distances(directory / f"distance_{scenario}_seed{seed}.png", group, space,
+                           params.intrusion_cost_threshold, title)
+    return metrics, table

@@ -1,0 +1,1 @@
+"""ROS glue: episode recorder, personal-space markers, calibration TF."""

@@ -1,0 +1,129 @@
+"""Runs one evaluation episode as its own ``roslaunch`` (own master on a free port).
+
+Each episode is ``roslaunch -p <port> social_eval episode.launch ...`` in a fresh process group with
+``ROS_MASTER_URI`` pointing at that port, so episodes never share a master, a clock or parameters
+with each other or with anything else on the machine. The episode recorder writes the trace and ends
+the launch; a launch that outlives ``timeout`` wall seconds is stopped (SIGINT, then SIGKILL).
+"""
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Dict, Optional
+
+from social_eval.core.episode import EpisodeTrace
+
+
+@dataclass(frozen=True)
+class EpisodeRequest:
+    """One episode to run.
+
+    Attributes
+    ----------
+    scenario : Path
+        Scenario YAML.
+    seed : int
+        -1 = the scenario's.
+    social : bool
+        Social layer enabled in both costmaps.
+    use_tracker : bool
+        People for the social layer from the fusion tracker (True) or ground truth (False).
+    real_time_factor : float
+        Simulated s per wall s (0 = as fast as possible).
+    output : Path
+        Trace (.npz) the recorder writes.
+    log : Path
+        roslaunch's stdout and stderr.
+    timeout : float
+        Wall s before the launch is stopped.
+    """
+
+    scenario: Path
+    seed: int
+    social: bool
+    use_tracker: bool
+    real_time_factor: float
+    output: Path
+    log: Path
+    timeout: float
+
+
+@dataclass(frozen=True)
+class EpisodeRun:
+    """What came of a request: the trace (None when none was written), exit code, wall time (s)."""
+
+    request: EpisodeRequest
+    trace: Optional[EpisodeTrace]
+    returncode: int
+    wall_time: float
+    error: str = ""
+
+
+def free_port() -> int:
+    """A TCP port that was free a moment ago (for the episode's master)."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        sock.bind(("localhost", 0))
+        return int(sock.getsockname()[1])
+
+
+def episode_env(port: int, ros_home: Path) -> Dict[str, str]:
+    """Environment of an episode's roslaunch: its own master URI and ROS_HOME (logs)."""
+    env = dict(os.environ)
+    env["ROS_MASTER_URI"] = f"http://localhost:{port}"
+    env["ROS_HOME"] = str(ros_home)
+    env["ROS_LOG_DIR"] = str(ros_home / "log")
+    env.pop("ROS_NAMESPACE", None)
+    return env
+
+
+def _stop(process: subprocess.Popen) -> None:
+    """SIGINT the process group (roslaunch shuts its nodes down), SIGKILL after 10 s."""
+    for sig, wait in ((signal.SIGINT, 10.0), (signal.SIGKILL, 5.0)):
+        try:
+            os.killpg(process.pid, sig)
+        except ProcessLookupError:
+            return
+        try:
+            process.wait(wait)
+            return
+        except subprocess.TimeoutExpired:
+            continue
+
+
+def run_episode(request: EpisodeRequest, extra_args: Optional[Dict[str, str]] = None) -> EpisodeRun:
+    """Run one episode and load its trace."""
+    request.output.parent.mkdir(parents=True, exist_ok=True)
+    request.log.parent.mkdir(parents=True, exist_ok=True)
+    if request.output.exists():
+        request.output.unlink()
+    port = free_port()
+    args = {"scenario": str(request.scenario), "output": str(request.output), "seed": str(request.seed),
+            "social": str(request.social).lower(), "use_tracker": str(request.use_tracker).lower(),
+            "real_time_factor": f"{request.real_time_factor:g}", **(extra_args or {})}
+    command = ["roslaunch", "-p", str(port), "social_eval", "episode.launch"] + [f"{k}:={v}" for k, v in args.items()]
+    start = time.monotonic()
+    with open(request.log, "w", encoding="utf-8") as log:
+        process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
+                                   env=episode_env(port, request.log.parent / "ros_home"))
+        error = ""
+        try:
+            process.wait(request.timeout)
+        except subprocess.TimeoutExpired:
+            error = f"roslaunch still running after {request.timeout:.0f} s wall; stopped"
+            _stop(process)
+        _stop(process)  # the master and stray nodes of a launch that ended by itself
+    wall = time.monotonic() - start
+    trace = None
+    if request.output.exists():
+        try:
+            trace = EpisodeTrace.load(request.output)
+        except ValueError as exc:
+            error = str(exc)
+    elif not error:
+        error = f"no trace written (roslaunch exit code {process.returncode}); see {request.log}"
+    return EpisodeRun(request, trace, int(process.returncode if process.returncode is not None else -1), wall, error)

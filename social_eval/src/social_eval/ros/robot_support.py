@@ -1,0 +1,80 @@
+"""Robot-side helper nodes (Debian has neither map_server nor a YAML-driven static transform):
+
+* ``calibration_tf``: publishes the camera-LiDAR calibration (``~calibration``, the YAML written by
+  human_tracker's calibrate_camera_lidar) as a static transform on /tf_static.
+* ``map_publisher``: publishes a map_server map (``~map``, the map YAML) latched on ``map``
+  (nav_msgs/OccupancyGrid, frame ``~frame_id``, default map).
+
+A missing or malformed file stops the node with a FATAL line naming the file and key (exit 2).
+"""
+from __future__ import annotations
+
+import math
+
+import rospy
+import tf2_ros
+from geometry_msgs.msg import TransformStamped
+from nav_msgs.msg import OccupancyGrid
+
+from human_tracker.core.params import ParameterError
+from social_eval.core.robot_files import calibration_transform, load_map
+
+
+def _quaternion(yaw: float, pitch: float, roll: float):
+    cy, sy = math.cos(0.5 * yaw), math.sin(0.5 * yaw)
+    cp, sp = math.cos(0.5 * pitch), math.sin(0.5 * pitch)
+    cr, sr = math.cos(0.5 * roll), math.sin(0.5 * roll)
+    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
+            cr * cp * cy + sr * sp * sy)
+
+
+def calibration_tf_main() -> None:
+    """Entry point of ``calibration_tf``."""
+    rospy.init_node("calibration_tf")
+    try:
+        tf = calibration_transform(rospy.get_param("~calibration"))
+    except KeyError:
+        rospy.logfatal("calibration_tf: missing private parameter ~calibration (the calibration YAML)")
+        raise SystemExit(2)
+    except ParameterError as exc:
+        rospy.logfatal(f"calibration_tf: {exc}")
+        raise SystemExit(2)
+    msg = TransformStamped()
+    msg.header.stamp = rospy.Time.now()
+    msg.header.frame_id = tf.parent_frame
+    msg.child_frame_id = tf.child_frame
+    msg.transform.translation.x, msg.transform.translation.y, msg.transform.translation.z = tf.translation
+    q = msg.transform.rotation
+    q.x, q.y, q.z, q.w = _quaternion(tf.yaw, tf.pitch, tf.roll)
+    broadcaster = tf2_ros.StaticTransformBroadcaster()
+    broadcaster.sendTransform(msg)
+    rospy.loginfo(f"calibration_tf: {tf.parent_frame} -> {tf.child_frame} at {tf.translation} m, "
+                  f"yaw/pitch/roll {tf.yaw:.3f}/{tf.pitch:.3f}/{tf.roll:.3f} rad")
+    rospy.spin()
+
+
+def map_publisher_main() -> None:
+    """Entry point of ``map_publisher``."""
+    rospy.init_node("map_publisher")
+    try:
+        grid = load_map(rospy.get_param("~map"))
+    except KeyError:
+        rospy.logfatal("map_publisher: missing private parameter ~map (a map_server map YAML)")
+        raise SystemExit(2)
+    except ParameterError as exc:
+        rospy.logfatal(f"map_publisher: {exc}")
+        raise SystemExit(2)
+    msg = OccupancyGrid()
+    msg.header.stamp = rospy.Time.now()
+    msg.header.frame_id = str(rospy.get_param("~frame_id", "map"))
+    msg.info.map_load_time = msg.header.stamp
+    msg.info.resolution = grid.resolution
+    msg.info.height, msg.info.width = grid.data.shape
+    msg.info.origin.position.x, msg.info.origin.position.y = grid.origin[0], grid.origin[1]
+    msg.info.origin.orientation.z = math.sin(0.5 * grid.origin[2])
+    msg.info.origin.orientation.w = math.cos(0.5 * grid.origin[2])
+    msg.data = grid.data.reshape(-1).tolist()
+    pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
+    pub.publish(msg)
+    rospy.loginfo(f"map_publisher: {msg.info.width} x {msg.info.height} cells at {grid.resolution} m")
+    rospy.spin()
