@@ -11,7 +11,7 @@
   <node pkg="social_layer" type="costmap_demo" name="costmap_demo" output="screen" required="true"
         args="--output $(arg output)" unless="$(arg rviz)"/>
   <group if="$(arg rviz)">
-    <node pkg="social_layer" type="costmap_demo" name="costmap_demo" output="screen" args="--output $(arg output) --timeout 3600"/>
+    <node pkg="social_layer" type="costmap_demo" name="costmap_demo" output="screen" args="--output $(arg output) --timeout 3600 --keep-publishing"/>
     <node pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../config/costmap_demo.rviz"/>
   </group>
 </launch>
