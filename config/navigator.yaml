@@ -103,6 +103,23 @@ DWASocialPlannerROS:
   predicted_social_margin: 0.1
   # Predicted social term normalised by max(largest among candidates, this). cost*s, >= 0, default 150.
   predicted_social_norm_floor: 150.0
+  # eta: smoothness, the cost of reversing the turn direction: max(0, -w * sign(w_ref)) (rad/s), w_ref the
+  # last commanded w with |w| >= 0.05 (kept through up to 10 commands nearer zero; 0 after that: no cost).
+  # Subtracted; normalised by max(largest, acc_lim_theta / controller_frequency). Damps the sign flips of w.
+  # >= 0, default 0.5, 0 = off.
+  smoothness_weight: 0.5
+  # kappa: passing side, keep to the right of an oncoming person (walking against the robot's heading):
+  # sum over the poses in front of the predicted person of max(0, passing_offset - offset to the person's
+  # left) x dt (m*s), subtracted; normalised by max(largest, passing_offset x sim_time). Oncoming: walking
+  # at >= 0.3 m/s more than 120 deg against the robot's heading, ahead of it. >= 0, default 2.5, 0 = off.
+  passing_weight: 2.5
+  # Wanted lateral offset of the robot centre to the left of an oncoming person (the robot's right side
+  # when they face each other). m, (0, 10], default 1.0.
+  passing_offset: 1.0
+  # When every trajectory is rejected and a tracked person is within this distance of the robot (or a
+  # rejection is predicted_social's), the robot stops and waits (status waiting_for_people): not counted
+  # against controller_patience. m, >= 0, default 2.0, 0 = never wait (abort after controller_patience).
+  yield_distance: 2.0
 
 # --- global planner (A* over the global costmap) ---------------------------------------------------------
 global_planner:
@@ -195,6 +212,10 @@ local_costmap:
       data_type: LaserScan
       marking: true
       clearing: true
+      # +inf = no return within range_max (REP 117; social_sim and the LD19 driver): clear the ray to
+      # raytrace_range. Without it, cells a person left on a side with no wall within range_max (a long
+      # corridor) are never cleared and the robot stays blocked by the stale marks.
+      inf_is_valid: true
   social_layer:
     people_topic: /people
   inflation_layer:

@@ -34,7 +34,7 @@ set(DWA_SOCIAL_CORE_LIBS dwa_social_core social_layer_core)
 include_directories(include ${catkin_INCLUDE_DIRS})
 add_library(dwa_social_ros src/ros/parameters.cpp src/ros/visualization.cpp)
 target_link_libraries(dwa_social_ros ${DWA_SOCIAL_CORE_LIBS} ${catkin_LIBRARIES})
-add_dependencies(dwa_social_ros ${catkin_EXPORTED_TARGETS})
+add_dependencies(dwa_social_ros ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 add_executable(navigator src/ros/navigator.cpp src/ros/navigator_node.cpp)
 target_link_libraries(navigator dwa_social_ros ${DWA_SOCIAL_CORE_LIBS} ${catkin_LIBRARIES})

@@ -10,8 +10,10 @@
 #include "dwa_social/critics/clearance.h"
 #include "dwa_social/critics/heading.h"
 #include "dwa_social/critics/oscillation.h"
+#include "dwa_social/critics/passing_side.h"
 #include "dwa_social/critics/path_alignment.h"
 #include "dwa_social/critics/predicted_social.h"
+#include "dwa_social/critics/smoothness.h"
 #include "dwa_social/critics/social_cost.h"
 #include "dwa_social/critics/velocity.h"
 #include "social_layer/core/cost_values.h"
@@ -34,6 +36,8 @@ const char* toString(PlanStatus status)
       return "goal_reached";
     case PlanStatus::kNoAdmissibleTrajectory:
       return "no_admissible_trajectory";
+    case PlanStatus::kWaitingForPeople:
+      return "waiting_for_people";
     case PlanStatus::kInvalidInput:
       return "invalid_input";
   }
@@ -91,8 +95,21 @@ void Planner::buildCritics()
   scorer_.addCritic(std::make_unique<critics::VelocityCritic>(w.velocity));
   scorer_.addCritic(std::make_unique<critics::SocialCostCritic>(w.social, params_.social_norm_floor));
   scorer_.addCritic(std::make_unique<critics::PathAlignmentCritic>(w.path, params_.path_norm_floor));
-  // Last, so the rows of the older critics (and ~critic_scores) keep their order.
+  // Appended after the original critics, so their rows (and ~critic_scores) keep their order.
   scorer_.addCritic(std::make_unique<critics::PredictedSocialCritic>(w.predicted_social, params_.prediction));
+  scorer_.addCritic(std::make_unique<critics::SmoothnessCritic>(w.smoothness, smoothnessFloor()));
+  scorer_.addCritic(std::make_unique<critics::PassingSideCritic>(w.passing, params_.passing_offset, passingFloor(),
+                                                                 params_.prediction));
+}
+
+double Planner::smoothnessFloor() const
+{
+  return params_.limits.acc_lim_theta * params_.control_period;
+}
+
+double Planner::passingFloor() const
+{
+  return params_.passing_offset * params_.rollout.sim_time;
 }
 
 void Planner::setParams(const PlannerParams& params)
@@ -112,6 +129,11 @@ void Planner::setParams(const PlannerParams& params)
       ->setResets(params_.oscillation_reset_dist, params_.oscillation_reset_angle);
   scorer_.find("predicted_social")->setWeight(params_.weights.predicted_social);
   static_cast<critics::PredictedSocialCritic*>(scorer_.find("predicted_social"))->setParams(params_.prediction);
+  scorer_.find("smoothness")->setWeight(params_.weights.smoothness);
+  static_cast<critics::SmoothnessCritic*>(scorer_.find("smoothness"))->setNormalisationFloor(smoothnessFloor());
+  scorer_.find("passing")->setWeight(params_.weights.passing);
+  static_cast<critics::PassingSideCritic*>(scorer_.find("passing"))
+      ->setParams(params_.passing_offset, passingFloor(), params_.prediction);
   view_.setOptions(params_.unknown_is_lethal, params_.clearance_max);
 }
 
@@ -210,6 +232,22 @@ PlanResult Planner::rotateToGoal(const Pose2& robot, double v, double w)
   return r;
 }
 
+bool Planner::blockedByPeople(const Pose2& robot) const
+{
+  if (params_.yield_distance <= 0.0)
+    return false;
+  for (std::size_t i = 0; i < candidate_count_; ++i)
+    if (std::string(table_.rejection(i).critic) == "predicted_social")
+      return true;
+  for (const PredictedPerson& p : people_)
+  {
+    const social_layer::core::PersonState now = extrapolate(p.state, p.age);
+    if (std::hypot(now.x - robot.x, now.y - robot.y) <= params_.yield_distance)
+      return true;
+  }
+  return false;
+}
+
 std::string Planner::summariseRejections() const
 {
   std::map<std::string, std::size_t> by_critic;
@@ -302,7 +340,13 @@ PlanResult Planner::computeVelocityCommands(const Pose2& robot, double v, double
   scorer_.finalise(table_);
   const int best = table_.best();
   if (best < 0)
-    return zeroResult(PlanStatus::kNoAdmissibleTrajectory, summariseRejections());
+  {
+    if (!blockedByPeople(robot))
+      return zeroResult(PlanStatus::kNoAdmissibleTrajectory, summariseRejections());
+    // Stopping is always allowed: the robot waits for the person to pass (the command memory sees the stop).
+    scorer_.onCommand(robot, 0.0, 0.0);
+    return zeroResult(PlanStatus::kWaitingForPeople, "waiting for a person to clear the way: " + summariseRejections());
+  }
   PlanResult r;
   r.status = PlanStatus::kFollowing;
   r.v = candidates_[static_cast<std::size_t>(best)].v;

@@ -22,6 +22,10 @@ void PlannerParams::validate() const
   requireParam(weights.social >= 0.0, "social_weight", weights.social, ">= 0");
   requireParam(weights.path >= 0.0, "path_weight", weights.path, ">= 0");
   requireParam(weights.predicted_social >= 0.0, "predicted_social_weight", weights.predicted_social, ">= 0");
+  requireParam(weights.smoothness >= 0.0, "smoothness_weight", weights.smoothness, ">= 0");
+  requireParam(weights.passing >= 0.0, "passing_weight", weights.passing, ">= 0");
+  requireParam(passing_offset > 0.0 && passing_offset <= 10.0, "passing_offset", passing_offset, "in (0, 10] (m)");
+  requireParam(yield_distance >= 0.0, "yield_distance", yield_distance, ">= 0 (m)");
   requireParam(goal.xy_goal_tolerance > 0.0, "xy_goal_tolerance", goal.xy_goal_tolerance, "> 0 (m)");
   requireParam(goal.yaw_goal_tolerance > 0.0 && goal.yaw_goal_tolerance <= M_PI, "yaw_goal_tolerance",
                goal.yaw_goal_tolerance, "in (0, pi] (rad)");

@@ -48,6 +48,9 @@ core::CriticScore PredictedSocialCritic::score(const core::Trajectory& traj, con
   if (people_.empty())
     return core::CriticScore::value(0.0);
   const sl::PersonalSpaceParams& ps = params_.personal_space;
+  // Standing still (turning in place at most) cannot bring the robot's circumscribed circle closer to
+  // anybody: it is never rejected, only scored, so stopping to let a person pass is always possible.
+  const bool in_place = std::fabs(traj.v) < kInPlaceSpeed;
   double sum = 0.0;
   for (std::size_t k = 1; k < traj.poses.size(); ++k)
   {
@@ -62,14 +65,14 @@ core::CriticScore PredictedSocialCritic::score(const core::Trajectory& traj, con
       const sl::PersonState at = core::extrapolate(p.state, te);
       const double dx = at.x - q.x, dy = at.y - q.y;
       const double d_sq = dx * dx + dy * dy;
-      if (d_sq <= reject_sq_)
+      if (d_sq <= reject_sq_ && !in_place)
         return core::CriticScore::reject(kRejectReason, t);
       if (d_sq > p.reach_sq)
         continue;
-      // The point of the robot's circle nearest the person (d > robot radius here, since the rejection
-      // distance is at least the robot radius).
+      // The point of the robot's circle nearest the person (d > robot radius here unless in place and
+      // touching: then the person's centre itself).
       const double d = std::sqrt(d_sq);
-      const double s = d > 0.0 ? robot_radius_ / d : 0.0;
+      const double s = d > robot_radius_ ? robot_radius_ / d : 1.0;
       highest = std::max(highest, sl::personalSpaceCost(at, ps, q.x + s * dx, q.y + s * dy));
     }
     sum += static_cast<double>(highest) * traj.dt;

@@ -59,17 +59,7 @@ void DWASocialPlannerROS::reconfigure(dwa_social::DWASocialConfig& c, uint32_t)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   core::PlannerParams p = planner_->params();
-  p.weights.heading = c.heading_weight;
-  p.weights.clearance = c.clearance_weight;
-  p.weights.velocity = c.velocity_weight;
-  p.weights.social = c.social_weight;
-  p.weights.path = c.path_weight;
-  p.weights.predicted_social = c.predicted_social_weight;
-  p.limits.max_vel_x = c.max_vel_x;
-  p.limits.max_vel_theta = c.max_vel_theta;
-  p.rollout.sim_time = c.sim_time;
-  p.vx_samples = c.vx_samples;
-  p.vth_samples = c.vth_samples;
+  p = ros_glue::applyReconfigure(p, c);
   try
   {
     planner_->setParams(p);
@@ -185,6 +175,12 @@ bool DWASocialPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel)
     case core::PlanStatus::kRotatingToGoal:
       cmd_vel.linear.x = r.v;
       cmd_vel.angular.z = r.w;
+      return true;
+    case core::PlanStatus::kWaitingForPeople:
+      // A valid (zero) command: move_base must not start its recovery behaviours while a person passes.
+      cmd_vel.linear.x = 0.0;
+      cmd_vel.angular.z = 0.0;
+      ROS_INFO_THROTTLE(2.0, "%s: %s", name_.c_str(), r.reason.c_str());
       return true;
     case core::PlanStatus::kNoAdmissibleTrajectory:
     case core::PlanStatus::kInvalidInput:

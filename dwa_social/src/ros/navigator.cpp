@@ -108,17 +108,7 @@ void Navigator::reconfigure(dwa_social::DWASocialConfig& c, uint32_t)
 {
   std::lock_guard<std::mutex> lock(planner_mutex_);
   core::PlannerParams p = planner_->params();
-  p.weights.heading = c.heading_weight;
-  p.weights.clearance = c.clearance_weight;
-  p.weights.velocity = c.velocity_weight;
-  p.weights.social = c.social_weight;
-  p.weights.path = c.path_weight;
-  p.weights.predicted_social = c.predicted_social_weight;
-  p.limits.max_vel_x = c.max_vel_x;
-  p.limits.max_vel_theta = c.max_vel_theta;
-  p.rollout.sim_time = c.sim_time;
-  p.vx_samples = c.vx_samples;
-  p.vth_samples = c.vth_samples;
+  p = ros_glue::applyReconfigure(p, c);
   try
   {
     planner_->setParams(p);
@@ -495,6 +485,12 @@ void Navigator::execute(const move_base_msgs::MoveBaseGoalConstPtr& goal_msg)
           publishCommand(result.v, result.w);
           last_valid_cmd = now;
           break;
+        case core::PlanStatus::kWaitingForPeople:
+          // Stopping for a person is a valid command: it does not count against controller_patience.
+          publishZero();
+          last_valid_cmd = now;
+          ROS_INFO_THROTTLE(2.0, "navigator: %s", result.reason.c_str());
+          break;
         case core::PlanStatus::kNoAdmissibleTrajectory:
         case core::PlanStatus::kInvalidInput:
           publishZero();
@@ -503,7 +499,7 @@ void Navigator::execute(const move_base_msgs::MoveBaseGoalConstPtr& goal_msg)
       }
     }
     if (result.status != core::PlanStatus::kFollowing && result.status != core::PlanStatus::kRotatingToGoal &&
-        (now - last_valid_cmd).toSec() > params_.controller_patience)
+        result.status != core::PlanStatus::kWaitingForPeople && (now - last_valid_cmd).toSec() > params_.controller_patience)
     {
       publishZero();
       ROS_ERROR("navigator: aborting, no valid command for controller_patience (%.1f s): %s",

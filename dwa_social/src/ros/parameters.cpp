@@ -17,7 +17,8 @@ const std::set<std::string>& plannerKeys()
     "clearance_weight", "velocity_weight", "social_weight", "path_weight", "xy_goal_tolerance", "yaw_goal_tolerance",
     "latch_xy_goal_tolerance", "rotate_gain", "clearance_max", "carrot_distance", "social_norm_floor",
     "path_norm_floor", "oscillation_reset_dist", "oscillation_reset_angle", "unknown_is_lethal",
-    "predicted_social_weight", "prediction_horizon", "predicted_social_margin", "predicted_social_norm_floor"
+    "predicted_social_weight", "prediction_horizon", "predicted_social_margin", "predicted_social_norm_floor",
+    "smoothness_weight", "passing_weight", "passing_offset", "yield_distance"
   };
   return keys;
 }
@@ -50,6 +51,8 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   w.social = sp::getDouble(nh, "social_weight", w.social);
   w.path = sp::getDouble(nh, "path_weight", w.path);
   w.predicted_social = sp::getDouble(nh, "predicted_social_weight", w.predicted_social);
+  w.smoothness = sp::getDouble(nh, "smoothness_weight", w.smoothness);
+  w.passing = sp::getDouble(nh, "passing_weight", w.passing);
   auto& g = p.goal;
   g.xy_goal_tolerance = sp::getDouble(nh, "xy_goal_tolerance", g.xy_goal_tolerance);
   g.yaw_goal_tolerance = sp::getDouble(nh, "yaw_goal_tolerance", g.yaw_goal_tolerance);
@@ -62,6 +65,8 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   p.oscillation_reset_dist = sp::getDouble(nh, "oscillation_reset_dist", p.oscillation_reset_dist);
   p.oscillation_reset_angle = sp::getDouble(nh, "oscillation_reset_angle", p.oscillation_reset_angle);
   p.unknown_is_lethal = sp::getBool(nh, "unknown_is_lethal", p.unknown_is_lethal);
+  p.passing_offset = sp::getDouble(nh, "passing_offset", p.passing_offset);
+  p.yield_distance = sp::getDouble(nh, "yield_distance", p.yield_distance);
   auto& pr = p.prediction;
   pr.horizon = sp::getDouble(nh, "prediction_horizon", pr.horizon);
   pr.margin = sp::getDouble(nh, "predicted_social_margin", pr.margin);
@@ -138,6 +143,24 @@ NavigatorParams loadNavigatorParams(const ros::NodeHandle& nh)
   {
     throw std::invalid_argument(nh.getNamespace() + ": " + e.what());
   }
+  return p;
+}
+
+core::PlannerParams applyReconfigure(core::PlannerParams p, const dwa_social::DWASocialConfig& c)
+{
+  p.weights.heading = c.heading_weight;
+  p.weights.clearance = c.clearance_weight;
+  p.weights.velocity = c.velocity_weight;
+  p.weights.social = c.social_weight;
+  p.weights.path = c.path_weight;
+  p.weights.predicted_social = c.predicted_social_weight;
+  p.weights.smoothness = c.smoothness_weight;
+  p.weights.passing = c.passing_weight;
+  p.limits.max_vel_x = c.max_vel_x;
+  p.limits.max_vel_theta = c.max_vel_theta;
+  p.rollout.sim_time = c.sim_time;
+  p.vx_samples = c.vx_samples;
+  p.vth_samples = c.vth_samples;
   return p;
 }
 

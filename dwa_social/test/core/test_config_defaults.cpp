@@ -93,6 +93,10 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "prediction_horizon", d.prediction.horizon },
     { "predicted_social_margin", d.prediction.margin },
     { "predicted_social_norm_floor", d.prediction.norm_floor },
+    { "smoothness_weight", d.weights.smoothness },
+    { "passing_weight", d.weights.passing },
+    { "passing_offset", d.passing_offset },
+    { "yield_distance", d.yield_distance },
   };
   EXPECT_EQ(y.size(), expected.size()) << "navigator.yaml has keys the struct does not know (or lacks some)";
   for (const auto& kv : expected)

@@ -106,6 +106,57 @@ TEST(Planner, NoAdmissibleTrajectoryGivesZeroCommandWithReason)
   EXPECT_NE(r.reason.find("rejected"), std::string::npos);
 }
 
+TEST(Planner, EverythingRejectedWithAPersonCloseByMeansWaitingNotFailure)
+{
+  // The same blocked grid, but a tracked person stands 1.0 m ahead (within yield_distance 2 m): the
+  // planner stops and waits (a valid zero command), it does not report a failure.
+  Costmap m(100, 100, 0.05, 0.0, 0.0, costs::INSCRIBED_INFLATED_OBSTACLE);
+  Planner planner = makePlanner();
+  planner.setGoal(Pose2{ 4.0, 2.5, 0.0 });
+  planner.setPeople({ PredictedPerson{ social_layer::core::PersonState{ 2.0, 2.5, 0.0, 0.0 }, 0.0 } });
+  const PlanResult r = planner.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 0.2, 0.0, m.view());
+  EXPECT_EQ(r.status, PlanStatus::kWaitingForPeople);
+  EXPECT_TRUE(r.zero());
+  EXPECT_EQ(r.best, -1);
+  EXPECT_NE(r.reason.find("waiting for a person"), std::string::npos);
+  EXPECT_NE(r.reason.find("footprint"), std::string::npos);
+  // A person farther than yield_distance does not block the way: a plain failure again.
+  planner.setPeople({ PredictedPerson{ social_layer::core::PersonState{ 3.5, 2.5, 0.0, 0.0 }, 0.0 } });
+  EXPECT_EQ(planner.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 0.2, 0.0, m.view()).status,
+            PlanStatus::kNoAdmissibleTrajectory);
+  // yield_distance 0: never wait.
+  PlannerParams never = params();
+  never.yield_distance = 0.0;
+  Planner strict = makePlanner(never);
+  strict.setGoal(Pose2{ 4.0, 2.5, 0.0 });
+  strict.setPeople({ PredictedPerson{ social_layer::core::PersonState{ 2.0, 2.5, 0.0, 0.0 }, 0.0 } });
+  EXPECT_EQ(strict.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 0.2, 0.0, m.view()).status,
+            PlanStatus::kNoAdmissibleTrajectory);
+}
+
+TEST(Planner, PersonWalkingIntoAStoppedRobotLeavesStoppingAdmissible)
+{
+  // Free grid, robot standing still, a person 1.2 m ahead walking at it at 1.1 m/s: every moving
+  // candidate reaches the person's body within the horizon, but standing still stays admissible (the
+  // planner never fails because somebody walks into it).
+  Costmap m(100, 100, 0.05, 0.0, 0.0, costs::FREE_SPACE);
+  Planner planner = makePlanner();
+  planner.setGoal(Pose2{ 4.5, 2.5, 0.0 });
+  planner.setPeople({ PredictedPerson{ social_layer::core::PersonState{ 2.2, 2.5, -1.1, 0.0 }, 0.0 } });
+  const PlanResult r = planner.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 0.0, 0.0, m.view());
+  ASSERT_GE(r.best, 0) << toString(r.status) << ": " << r.reason;
+  std::size_t admissible_moving = 0;
+  for (std::size_t i = 0; i < planner.candidateCount(); ++i)
+    if (!planner.table().rejected(i) && std::fabs(planner.candidates()[i].v) > 1e-3)
+      ++admissible_moving;
+  std::size_t admissible_still = 0;
+  for (std::size_t i = 0; i < planner.candidateCount(); ++i)
+    if (!planner.table().rejected(i) && std::fabs(planner.candidates()[i].v) <= 1e-3)
+      ++admissible_still;
+  EXPECT_GT(admissible_still, 0u);
+  EXPECT_LT(admissible_moving, planner.candidateCount() - admissible_still);
+}
+
 TEST(Planner, FastTowardsAnObstacleBeyondTheHorizonIsNotAdmissible)
 {
   // A short horizon: the wall is beyond the simulated arc but within the braking distance.
@@ -214,4 +265,16 @@ TEST(PlannerParams, ValidateNamesEveryBadKey)
   p = PlannerParams();
   p.clearance_max = std::nan("");
   expectNamed(p, "clearance_max");
+  p = PlannerParams();
+  p.weights.smoothness = -1.0;
+  expectNamed(p, "smoothness_weight");
+  p = PlannerParams();
+  p.weights.passing = std::nan("");
+  expectNamed(p, "passing_weight");
+  p = PlannerParams();
+  p.passing_offset = 0.0;
+  expectNamed(p, "passing_offset");
+  p = PlannerParams();
+  p.yield_distance = -0.5;
+  expectNamed(p, "yield_distance");
 }

@@ -126,14 +126,34 @@ TEST(PredictedSocial, PersonPredictedIntoTheRobotRejectsWithTheCriticNameAndTime
   scorer.prepare(f.ctx);
   core::ScoreTable table;
   table.reset(2, 1);
-  scorer.scoreCandidate(0, standing(0.4), core::FootprintStats{}, table);
-  scorer.scoreCandidate(1, standing(0.5), core::FootprintStats{}, table);
+  // A robot creeping forward (v > 0; the poses are kept at the origin so the distances stay as computed).
+  Trajectory early = standing(0.4), late = standing(0.5);
+  early.v = late.v = 0.05;
+  scorer.scoreCandidate(0, early, core::FootprintStats{}, table);
+  scorer.scoreCandidate(1, late, core::FootprintStats{}, table);
   EXPECT_FALSE(table.rejected(0));
   ASSERT_TRUE(table.rejected(1));
   EXPECT_STREQ(table.rejection(1).critic, "predicted_social");
   EXPECT_STREQ(table.rejection(1).reason, critics::PredictedSocialCritic::kRejectReason);
   EXPECT_DOUBLE_EQ(table.rejection(1).value, 0.5);
   EXPECT_NE(table.rejection(1).describe().find("predicted_social: robot comes within"), std::string::npos);
+}
+
+TEST(PredictedSocial, StandingStillIsScoredButNeverRejected)
+{
+  // The same person walking into the robot: a robot that stands still (v = 0) cannot avoid it by moving
+  // less, so it is only costed (the person's body, 254, at the robot's circle) and stays admissible.
+  Fixture f;
+  f.people = { PredictedPerson{ sl::PersonState{ 1.0, 0.0, -1.0, 0.0 }, 0.0 } };
+  critics::PredictedSocialCritic critic(1.0, core::PredictionParams{});
+  critic.prepare(f.ctx);
+  Trajectory still = standing(0.5);
+  still.v = 0.0;
+  const core::CriticScore s = critic.score(still, core::FootprintStats{});
+  ASSERT_TRUE(s.ok);
+  EXPECT_GT(s.raw, 0.0);
+  still.v = 0.05;
+  EXPECT_FALSE(critic.score(still, core::FootprintStats{}).ok);
 }
 
 TEST(PredictedSocial, WeightZeroDisablesCostAndRejection)

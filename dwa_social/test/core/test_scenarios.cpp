@@ -103,6 +103,8 @@ Outcome runOpenSpaceCrossing(double speed, double meet_time, double predicted_we
   hall.predictPeople(true);
   dwa_social::core::PlannerParams p = World::plannerParams();
   p.weights.predicted_social = predicted_weight;
+  if (predicted_weight == 0.0)  // the old planner: no smoothness and passing critics either
+    p.weights.smoothness = p.weights.passing = 0.0;
   return hall.run(Pose2{ 1.0, kRobotY, 0.0 }, Pose2{ 9.0, kRobotY, 0.0 }, 60.0, openSpaceWalker(speed, meet_time), p);
 }
 
@@ -133,4 +135,100 @@ TEST(Scenario, PersonCrossingInOpenSpaceIsPassedBehindWithThePrediction)
                 speed, cb.robot_y, cb.person_y, blind.min_person_distance, ca.robot_y, ca.person_y,
                 aware.min_person_distance, aware.time, blind.time);
   }
+}
+
+namespace
+{
+// A 3 m wide corridor (y in [4.5, 7.5]) along x in a 12 m x 12 m map; the robot drives from x = 1 to
+// x = 11 along its centre line y = 6; a person walks the other way at `speed` along y = 6.1, straight
+// on (it does not give way: the robot has to).
+constexpr double kCorridorY = 6.0;
+const std::vector<Box> kCorridorWalls = { Box{ 0.0, 0.0, 12.0, 4.5 }, Box{ 0.0, 7.5, 12.0, 12.0 } };
+
+std::function<std::vector<sl::PersonState>(double)> oncomingWalker(double speed)
+{
+  return [speed](double t) {
+    return std::vector<sl::PersonState>{ sl::PersonState{ 11.5 - speed * t, kCorridorY + 0.1, -speed, 0.0 } };
+  };
+}
+
+Outcome runHeadOn(double speed, const dwa_social::core::PlannerParams& p)
+{
+  World corridor(kCorridorWalls, true, 12.0);
+  corridor.predictPeople(true);
+  return corridor.run(Pose2{ 1.0, kCorridorY, 0.0 }, Pose2{ 11.0, kCorridorY, 0.0 }, 60.0, oncomingWalker(speed), p);
+}
+
+// Robot y when the person passes it (the person's x crosses the robot's x).
+double passingY(const Outcome& out, double& person_y)
+{
+  for (std::size_t k = 0; k < out.poses.size(); ++k)
+    if (!out.people[k].empty() && out.people[k][0].x <= out.poses[k].x)
+    {
+      person_y = out.people[k][0].y;
+      return out.poses[k].y;
+    }
+  person_y = std::nan("");
+  return std::nan("");
+}
+}  // namespace
+
+TEST(Scenario, OncomingPersonInACorridorIsPassedOnTheRightAndTheGoalReached)
+{
+  for (const double speed : { 0.8, 1.1 })
+  {
+    const Outcome out = runHeadOn(speed, World::plannerParams());
+    double person_y = 0.0;
+    const double robot_y = passingY(out, person_y);
+    ASSERT_TRUE(out.reached) << "speed " << speed << ", ended at " << out.poses.back().x << ", "
+                             << out.poses.back().y;
+    EXPECT_LT(robot_y, person_y - 0.6) << "speed " << speed << ": not kept to the right";
+    EXPECT_GT(out.min_person_distance, kClearanceNeeded) << "speed " << speed;
+    EXPECT_GT(out.min_box_distance, World::kRobotRadius);
+    std::printf("speed %.1f: passed at robot y %.2f (person y %.2f), min distance %.2f m, goal after %.1f s\n", speed,
+                robot_y, person_y, out.min_person_distance, out.time);
+  }
+}
+
+namespace
+{
+// Sign changes of the turn rate (from consecutive poses: the commanded w of each 0.1 s step), ignoring
+// |w| < 0.05 rad/s as social_eval's omega_deadband does.
+int omegaSignFlips(const Outcome& out)
+{
+  int flips = 0, last = 0;
+  for (std::size_t k = 1; k < out.poses.size(); ++k)
+  {
+    const double w = std::remainder(out.poses[k].theta - out.poses[k - 1].theta, 2.0 * M_PI) / 0.1;
+    const int s = w > 0.05 ? 1 : (w < -0.05 ? -1 : 0);
+    if (s != 0 && last != 0 && s != last)
+      ++flips;
+    if (s != 0)
+      last = s;
+  }
+  return flips;
+}
+}  // namespace
+
+TEST(Scenario, SmoothnessCriticReducesTurnRateSignFlipsPastAStandingPerson)
+{
+  // A standing person seen through a tracker: position and velocity jitter (deterministic, ~0.1 m,
+  // ~0.15 m/s) as the fused tracks have, which makes the social terms' minimum move every cycle.
+  const auto person = [](double t) {
+    return std::vector<sl::PersonState>{ sl::PersonState{ 3.0 + 0.08 * std::sin(7.3 * t), 3.3 + 0.08 * std::cos(5.1 * t),
+                                                          0.15 * std::sin(3.7 * t), 0.15 * std::cos(4.3 * t) } };
+  };
+  dwa_social::core::PlannerParams rough = World::plannerParams();
+  rough.weights.smoothness = 0.0;
+  World a({}, true), b({}, true);
+  a.predictPeople(true);
+  b.predictPeople(true);
+  const Outcome without = a.run(Pose2{ 0.7, 3.0, 0.0 }, Pose2{ 5.3, 3.0, 0.0 }, 40.0, person, rough);
+  const Outcome with = b.run(Pose2{ 0.7, 3.0, 0.0 }, Pose2{ 5.3, 3.0, 0.0 }, 40.0, person);
+  ASSERT_TRUE(without.reached);
+  ASSERT_TRUE(with.reached);
+  std::printf("w sign flips: smoothness off %d, on %d; min distance %.2f / %.2f m\n", omegaSignFlips(without),
+              omegaSignFlips(with), without.min_person_distance, with.min_person_distance);
+  EXPECT_LT(omegaSignFlips(with), omegaSignFlips(without));
+  EXPECT_GT(with.min_person_distance, without.min_person_distance - 0.1);
 }

@@ -78,6 +78,10 @@ class CostmapProbe:
             if not (0 <= i < info.width and 0 <= j < info.height):
                 return
             values.append(int(data[j, i]))
+        if max(values) >= 99:
+            # Inscribed or lethal: a wall, the person's own legs in the obstacle layer or their
+            # inflation decide that cell, not the personal-space shape.
+            return
         self.samples.append((grid.header.stamp.to_sec(), values[0], values[1]))
 
 

@@ -22,6 +22,7 @@ enum class PlanStatus
   kRotatingToGoal,  // within xy tolerance, turning to the goal yaw
   kGoalReached,  // zero command, goal reached
   kNoAdmissibleTrajectory,  // zero command: every candidate rejected (reason says why)
+  kWaitingForPeople,  // zero command: every candidate rejected, a person blocks the way; wait, do not fail
   kInvalidInput,  // zero command: NaN pose/velocity, no goal, ...
 };
 const char* toString(PlanStatus status);
@@ -82,9 +83,14 @@ public:
 
 private:
   void buildCritics();
+  double smoothnessFloor() const;  // rad/s, acc_lim_theta * control_period
+  double passingFloor() const;  // m*s, passing_offset * sim_time
   PlanResult rotateToGoal(const Pose2& robot, double v, double w);
   std::string summariseRejections() const;
   double distanceToCollision(const Trajectory& traj, const FootprintStats& stats) const;
+  //! Every candidate was rejected: is a person what blocks the way (a predicted_social rejection, or a
+  //! tracked person within yield_distance of the robot)?
+  bool blockedByPeople(const Pose2& robot) const;
 
   PlannerParams params_;
   CostmapView view_;

@@ -10,7 +10,7 @@ namespace dwa_social
 namespace core
 {
 //! Weights of G = alpha heading + beta dist + gamma velocity - delta social - epsilon path
-//! - zeta predicted_social.
+//! - zeta predicted_social - eta smoothness - kappa passing.
 struct CriticWeights
 {
   double heading = 0.5;  // alpha, >= 0
@@ -19,6 +19,8 @@ struct CriticWeights
   double social = 8.0;  // delta, >= 0
   double path = 0.6;  // epsilon, >= 0 (0 disables the path-alignment term)
   double predicted_social = 8.0;  // zeta, >= 0 (0 disables the predictive social critic and its rejection)
+  double smoothness = 0.5;  // eta, >= 0: |w - previous command| (0 disables)
+  double passing = 2.5;  // kappa, >= 0: keep to the right of an oncoming person (0 disables)
 };
 
 struct GoalParams
@@ -45,6 +47,11 @@ struct PlannerParams
   double oscillation_reset_dist = 0.05;  // m, travel that re-allows a direction flip, > 0
   double oscillation_reset_angle = 0.2;  // rad, rotation that re-allows a flip, > 0
   bool unknown_is_lethal = true;  // NO_INFORMATION / off-map cells stop trajectories
+  double passing_offset = 1.0;  // m, wanted offset to the left of an oncoming person (the robot's right), > 0
+  //! m, when every candidate is rejected and a tracked person is this close (or a rejection is the
+  //! predicted_social one), the planner waits (kWaitingForPeople, zero command) instead of failing; >= 0
+  //! (0: never wait).
+  double yield_distance = 2.0;
   PredictionParams prediction;  // predictive social critic (personal_space: the social layer's values)
 
   //! @throws std::invalid_argument naming the parameter and the allowed range.

@@ -7,7 +7,8 @@
 // people is taken (as the costmap combines people with max) and multiplied by dt; summed over the poses
 // (k >= 1, like the social critic) it is the raw value in cost*s, subtracted from G.
 // A trajectory is rejected when the circumscribed circle at time t comes closer than
-// body_radius + margin to a predicted person (the detail is t, s).
+// body_radius + margin to a predicted person (the detail is t, s) — unless it stands still (|v| below
+// kInPlaceSpeed): standing still cannot bring the robot closer to anybody, so it is only scored.
 // Weight 0 disables the critic entirely (no cost, no rejection), so the planner behaves as without it.
 // Per cycle: people whose personal space cannot reach the pose (squared distance test against the cutoff
 // extent of their egg plus the robot radius) are skipped before any exp().
@@ -28,6 +29,8 @@ public:
   static constexpr const char* kRejectReason =
       "robot comes within body_radius + predicted_social_margin of a predicted person at this time along the "
       "trajectory (s)";
+
+  static constexpr double kInPlaceSpeed = 1e-3;  // m/s, below: the trajectory stands still
 
   //! @throws std::invalid_argument (params.validate()).
   PredictedSocialCritic(double weight, const core::PredictionParams& params);

@@ -8,6 +8,7 @@
 
 #include <ros/ros.h>
 
+#include "dwa_social/DWASocialConfig.h"
 #include "dwa_social/core/global_planner.h"
 #include "dwa_social/core/planner_params.h"
 
@@ -24,6 +25,10 @@ const std::set<std::string>& plannerKeys();
 //! @throws std::invalid_argument naming the parameter.
 core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_period,
                                       const std::set<std::string>& host_keys = {});
+
+//! The live-tunable subset of `p` replaced by a dynamic_reconfigure config (shared by the navigator and
+//! the nav_core adapter; the caller validates through Planner::setParams).
+core::PlannerParams applyReconfigure(core::PlannerParams p, const dwa_social::DWASocialConfig& c);
 
 //! Read the global planner parameters under `nh` (e.g. ~global_planner). @throws std::invalid_argument.
 core::GlobalPlannerParams loadGlobalPlannerParams(const ros::NodeHandle& nh);
