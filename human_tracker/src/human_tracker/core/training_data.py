@@ -229,9 +229,11 @@ def social_sim_available() -> bool:
 
 def social_sim_worlds_dir() -> Path:
     """``social_sim/worlds`` of the importable social_sim package (raises ImportError without it)."""
-    import social_sim  # noqa: PLC0415 - optional dependency
+    import social_sim.core  # noqa: PLC0415 - optional dependency
 
-    return Path(social_sim.__file__).resolve().parents[2] / "worlds"
+    # social_sim.core, not social_sim: through a catkin devel space the top-level package is a relay
+    # __init__.py in devel/lib/python3/dist-packages, while its subpackages load from the source tree.
+    return Path(social_sim.core.__file__).resolve().parents[3] / "worlds"
 
 
 @dataclass(frozen=True)
