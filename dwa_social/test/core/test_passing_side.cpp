@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "dwa_social/critics/passing_side.h"
+#include "people_critic_fixture.h"
 #include "social_layer/core/footprint.h"
 
 using namespace dwa_social;
@@ -23,18 +24,8 @@ Trajectory at(double x, double y, double dt = 0.5)
   return t;
 }
 
-struct Fixture
+struct Fixture : test::PeopleCriticFixture
 {
-  core::CostmapView view;
-  std::vector<PredictedPerson> people;
-  core::CriticContext ctx;
-  Fixture()
-  {
-    view.setFootprint(sl::makeCircularFootprint(0.2));
-    ctx.view = &view;
-    ctx.people = &people;
-    ctx.robot = Pose2{ 0, 0, 0 };  // heading +x
-  }
 };
 }  // namespace
 

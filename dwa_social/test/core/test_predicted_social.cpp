@@ -10,6 +10,7 @@
 #include "dwa_social/core/planner.h"
 #include "dwa_social/core/scorer.h"
 #include "dwa_social/critics/predicted_social.h"
+#include "people_critic_fixture.h"
 #include "social_layer/core/footprint.h"
 
 using namespace dwa_social;
@@ -31,17 +32,9 @@ Trajectory standing(double dt)
   return t;
 }
 
-struct Fixture
+struct Fixture : test::PeopleCriticFixture
 {
-  core::CostmapView view;
-  std::vector<PredictedPerson> people;
-  core::CriticContext ctx;
-  Fixture()
-  {
-    view.setFootprint(sl::makeCircularFootprint(kRobotRadius));
-    ctx.view = &view;
-    ctx.people = &people;
-  }
+  Fixture() : PeopleCriticFixture(kRobotRadius) {}
 };
 }  // namespace
 
