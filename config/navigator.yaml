@@ -27,11 +27,12 @@ people_topic: people
 # People whose message stamp is older than this (or in the future by more) are not predicted. s, > 0,
 # default 1.0.
 people_timeout: 1.0
-# Replanning hysteresis: a new global plan replaces the followed one only when it is cheaper by more
-# than this fraction of the followed plan's remaining cost on the same costmap (or the followed one is
-# blocked), so the robot does not swing between near-equal routes around people. fraction, [0, 1),
-# default 0.2.
-replan_hysteresis: 0.2
+# Replanning hysteresis: a new global plan replaces the followed one only when it saves more than this
+# fraction of what the followed plan's remaining cost (on the same costmap) exceeds the straight-line
+# distance robot -> goal (no plan can cost less), or when the followed one is blocked; the robot does
+# not swing between near-equal routes around people, yet takes the detour when a person steps onto a
+# long straight plan. fraction, [0, 1), default 0.5.
+replan_hysteresis: 0.5
 # A tracked person this close to the goal (centre to goal) blocks it. When the global planner cannot
 # reach the goal and a person blocks it, or any person is tracked (a body can close the only route, a
 # person standing in a door), the robot waits (zero command, not a failure) instead of aborting after
@@ -156,6 +157,10 @@ global_planner:
   cost_factor: 0.8
   # Plan through NO_INFORMATION cells. bool, default false.
   allow_unknown: false
+  # Straighten the 8-connected grid path: runs replaced by straight segments that cross no blocked cell
+  # and cost no more with the step cost above (string pulling), so the robot does not follow a
+  # staircase (fewer turn reversals). bool, default true.
+  shortcut_path: true
 
 # --- global costmap: the static map, people and inflation, in `map` ------------------------------------
 global_costmap:

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <utility>
 
+#include "dwa_social/core/path_shortcut.h"
 #include "dwa_social/core/validation.h"
 #include "social_layer/core/cost_values.h"
 
@@ -152,6 +153,15 @@ GlobalPlan GlobalPlanner::makePlan(const social_layer::core::GridView& grid, dou
   else
     plan.path.back() = social_layer::core::Point2{ gx, gy };
   plan.cost = g_[goal] * grid.resolution;
+  if (params_.shortcut_path && plan.path.size() > 2)
+  {
+    PathCostModel model;
+    model.neutral_cost = params_.neutral_cost;
+    model.cost_factor = params_.cost_factor;
+    model.traversable = [this](std::uint8_t c) { return traversable(c); };
+    plan.path = shortcutPath(grid, model, plan.path);
+    plan.cost = pathCost(grid, plan.path);
+  }
   plan.ok = true;
   return plan;
 }

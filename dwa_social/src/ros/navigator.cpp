@@ -322,7 +322,9 @@ bool Navigator::planGlobal(std::string& reason)
     reason = plan.reason;
     return false;
   }
-  if (!replan_policy_.adoptNew(current_cost, plan.cost))
+  // No plan from the robot can cost less than the straight line to the goal (a free step costs its length).
+  const double lower_bound = std::hypot(goal_global_.pose.position.x - rx, goal_global_.pose.position.y - ry);
+  if (!replan_policy_.adoptNew(current_cost, plan.cost, lower_bound))
     return true;  // keep following the current plan (hysteresis: no swinging between near-equal routes)
   global_path_ = plan.path;
   std_msgs::Header header;

@@ -90,11 +90,12 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
 
 core::GlobalPlannerParams loadGlobalPlannerParams(const ros::NodeHandle& nh)
 {
-  sp::checkKeys(nh, { "neutral_cost", "cost_factor", "allow_unknown" }, {});
+  sp::checkKeys(nh, { "neutral_cost", "cost_factor", "allow_unknown", "shortcut_path" }, {});
   core::GlobalPlannerParams p;
   p.neutral_cost = sp::getDouble(nh, "neutral_cost", p.neutral_cost);
   p.cost_factor = sp::getDouble(nh, "cost_factor", p.cost_factor);
   p.allow_unknown = sp::getBool(nh, "allow_unknown", p.allow_unknown);
+  p.shortcut_path = sp::getBool(nh, "shortcut_path", p.shortcut_path);
   try
   {
     p.validate();

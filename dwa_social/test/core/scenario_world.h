@@ -105,6 +105,8 @@ public:
 
   //! Also hand the people to the planner's prediction every step.
   void predictPeople(bool on) { predict_ = on; }
+  //! The global planner's parameters (default: GlobalPlannerParams{}, the shortcut path on).
+  void setGlobalPlannerParams(const dwa_social::core::GlobalPlannerParams& p) { global_params_ = p; }
 
   //! Drive from `start` to `goal` for at most `time_limit` s at 10 Hz; `people(t)` gives the people at t.
   Outcome run(Pose2 start, Pose2 goal, double time_limit,
@@ -115,7 +117,7 @@ public:
     planner.setFootprint(costmap_->footprint());
     planner.setInflation(inflationModel(local_ ? local_inflation_radius_ : 0.55));  // as the navigator does
     planner.setGoal(goal);
-    dwa_social::core::GlobalPlanner global(dwa_social::core::GlobalPlannerParams{});
+    dwa_social::core::GlobalPlanner global(global_params_);
     Outcome out;
     Pose2 pose = start;
     double v = 0.0, w = 0.0;
@@ -226,6 +228,7 @@ private:
   std::vector<std::shared_ptr<sl::SocialLayer>> social_;
   double now_ = 0.0;
   bool predict_ = false;
+  dwa_social::core::GlobalPlannerParams global_params_;
 };
 
 }  // namespace scenario

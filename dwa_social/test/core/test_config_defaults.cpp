@@ -110,8 +110,9 @@ TEST(ConfigDefaults, NavigatorYamlGlobalPlannerBlockEqualsDefaults)
 {
   const auto y = block(std::string(DWA_SOCIAL_CONFIG_DIR) + "/navigator.yaml", "global_planner");
   const dwa_social::core::GlobalPlannerParams d;
-  EXPECT_EQ(y.size(), 3u);
+  EXPECT_EQ(y.size(), 4u);
   EXPECT_DOUBLE_EQ(num(y, "neutral_cost"), d.neutral_cost);
   EXPECT_DOUBLE_EQ(num(y, "cost_factor"), d.cost_factor);
   EXPECT_DOUBLE_EQ(num(y, "allow_unknown"), d.allow_unknown ? 1.0 : 0.0);
+  EXPECT_DOUBLE_EQ(num(y, "shortcut_path"), d.shortcut_path ? 1.0 : 0.0);
 }

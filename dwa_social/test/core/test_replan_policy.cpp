@@ -64,7 +64,7 @@ TEST(ReplanPolicy, NoSwingingBetweenTwoNearlyEqualRoutes)
   };
   // Replans ten times; before each, a slight cost lands on the followed side (as a person's edge
   // moving there would add) and fades on the other. Returns the number of side switches.
-  auto run = [&](double hysteresis) {
+  auto run = [&](double hysteresis, double lower_bound) {
     social_layer::core::Costmap m(100, 60, 0.05, 0.0, 0.0);
     for (unsigned i = 40; i < 60; ++i)
       for (unsigned j = 20; j < 40; ++j)
@@ -83,7 +83,7 @@ TEST(ReplanPolicy, NoSwingingBetweenTwoNearlyEqualRoutes)
             m.setCost(i, j, (j >= 40) == upper ? 20 : 0);
       const GlobalPlan fresh = gp.makePlan(m.view(), 0.5, 1.5, 4.5, 1.5);
       EXPECT_TRUE(fresh.ok);
-      if (policy.adoptNew(gp.pathCost(m.view(), followed), fresh.cost))
+      if (policy.adoptNew(gp.pathCost(m.view(), followed), fresh.cost, lower_bound))
       {
         switches += side(fresh.path) != side(followed);
         followed = fresh.path;
@@ -91,8 +91,50 @@ TEST(ReplanPolicy, NoSwingingBetweenTwoNearlyEqualRoutes)
     }
     return switches;
   };
-  EXPECT_GE(run(0.0), 5);  // always taking the cheapest swings every time
-  EXPECT_EQ(run(0.2), 0);
+  EXPECT_GE(run(0.0, 0.0), 5);  // always taking the cheapest swings every time
+  EXPECT_EQ(run(0.2, 0.0), 0);
+  EXPECT_EQ(run(0.5, 4.0), 0);  // the default, with the straight line 4 m as the lower bound
+}
+
+TEST(ReplanPolicy, SavingIsMeasuredAgainstTheExcessOverTheLowerBound)
+{
+  const ReplanPolicy policy{ 0.5 };
+  // 30 m to go: the followed plan costs 33 (3 above the straight line), the new one 30.5: saves 2.5 of 3
+  EXPECT_TRUE(policy.adoptNew(33.0, 30.5, 30.0));
+  EXPECT_FALSE(policy.adoptNew(33.0, 30.5));       // against the whole cost it saves only 8 %
+  EXPECT_FALSE(policy.adoptNew(33.0, 32.0, 30.0));  // saves 1 of 3: keep
+  EXPECT_FALSE(policy.adoptNew(30.0, 30.0, 30.0));  // a straight free plan is never replaced by an equal one
+  // a bound above the current cost (rounding, a stale goal) cannot make a dearer plan look cheaper
+  EXPECT_FALSE(policy.adoptNew(10.0, 10.5, 12.0));
+  EXPECT_TRUE(policy.adoptNew(10.0, 4.0, std::numeric_limits<double>::quiet_NaN()));  // bound ignored
+}
+
+// A long straight corridor plan; a person's personal space lands on it a few metres ahead (as when the
+// first plan was made before the person was tracked). The detour around the space is taken whether the
+// goal is 5 or 25 m away; a fraction of the whole cost (the old rule) keeps the long plan through it.
+TEST(ReplanPolicy, TakesTheDetourWhenAPersonStepsOntoALongStraightPlan)
+{
+  for (const double length : { 5.0, 25.0 })
+  {
+    const unsigned nx = static_cast<unsigned>((length + 1.0) / 0.05);
+    social_layer::core::Costmap m(nx, 80, 0.05, 0.0, 0.0);  // 4 m wide hall, start (0.5, 2), goal (length + 0.5, 2)
+    GlobalPlanner gp(GlobalPlannerParams{});
+    const Path2 followed = gp.makePlan(m.view(), 0.5, 2.0, length + 0.5, 2.0).path;
+    // a standing person 0.3 m beside the line, 3 m ahead: a round Gaussian of 252 with sigma 0.5 m
+    for (unsigned i = 0; i < nx; ++i)
+      for (unsigned j = 0; j < 80; ++j)
+      {
+        const double dx = (i + 0.5) * 0.05 - 3.5, dy = (j + 0.5) * 0.05 - 2.3;
+        const double c = 252.0 * std::exp(-(dx * dx + dy * dy) / (2.0 * 0.25));
+        m.setCost(i, j, static_cast<std::uint8_t>(c >= 10.0 ? std::min(c, 252.0) : 0.0));
+      }
+    const GlobalPlan fresh = gp.makePlan(m.view(), 0.5, 2.0, length + 0.5, 2.0);
+    ASSERT_TRUE(fresh.ok);
+    const double current = gp.pathCost(m.view(), followed);
+    EXPECT_TRUE(ReplanPolicy{ 0.5 }.adoptNew(current, fresh.cost, length)) << "length " << length;
+    if (length > 20.0)
+      EXPECT_FALSE(ReplanPolicy{ 0.2 }.adoptNew(current, fresh.cost)) << "the old rule keeps it at " << length;
+  }
 }
 
 TEST(GoalBlockage, PersonOnTheGoalIsFoundAtItsPredictedPosition)

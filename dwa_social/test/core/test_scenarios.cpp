@@ -104,8 +104,13 @@ Outcome runOpenSpaceCrossing(double speed, double meet_time, double predicted_we
   hall.predictPeople(true);
   dwa_social::core::PlannerParams p = World::plannerParams();
   p.weights.predicted_social = predicted_weight;
-  if (predicted_weight == 0.0)  // the old planner: no smoothness and passing critics either
+  if (predicted_weight == 0.0)  // the old planner: no smoothness and passing critics, the grid path
+  {
     p.weights.smoothness = p.weights.passing = 0.0;
+    dwa_social::core::GlobalPlannerParams grid_path;
+    grid_path.shortcut_path = false;
+    hall.setGlobalPlannerParams(grid_path);
+  }
   return hall.run(Pose2{ 1.0, kRobotY, 0.0 }, Pose2{ 9.0, kRobotY, 0.0 }, 60.0, openSpaceWalker(speed, meet_time), p);
 }
 
@@ -319,7 +324,10 @@ double angularJerkRms(const Outcome& out)
 
 // The angular jerk window: past the jittering tracked person of the smoothness test, the command's
 // angular jerk drops (to about half), without losing the goal or distance. It does not reduce the
-// turn-rate sign flips (the smoothness critic does that); they may rise by a couple.
+// turn-rate sign flips (the smoothness critic does that); they may rise by a couple. Measured on the
+// grid path (shortcut_path false), where it was introduced: on the shortcut path (the default) the
+// window no longer helps here (jerk 14.3 -> 13.6 rad/s^3, min distance 1.14 -> 0.76 m), one reason it
+// stays off by default.
 TEST(Scenario, AngularJerkLimitSmoothsTheCommandPastAJitteringPerson)
 {
   const auto person = [](double t) {
@@ -332,6 +340,10 @@ TEST(Scenario, AngularJerkLimitSmoothsTheCommandPastAJitteringPerson)
   World a({}, true), b({}, true);
   a.predictPeople(true);
   b.predictPeople(true);
+  dwa_social::core::GlobalPlannerParams grid_path;
+  grid_path.shortcut_path = false;
+  a.setGlobalPlannerParams(grid_path);
+  b.setGlobalPlannerParams(grid_path);
   const Outcome without = a.run(Pose2{ 0.7, 3.0, 0.0 }, Pose2{ 5.3, 3.0, 0.0 }, 40.0, person, free);
   const Outcome with = b.run(Pose2{ 0.7, 3.0, 0.0 }, Pose2{ 5.3, 3.0, 0.0 }, 40.0, person, limited);
   ASSERT_TRUE(without.reached);

@@ -21,6 +21,8 @@ struct GlobalPlannerParams
   double neutral_cost = 50.0;  // cost of a free step, > 0
   double cost_factor = 0.8;  // weight of the cell cost (0..252) relative to neutral_cost, >= 0
   bool allow_unknown = false;  // plan through NO_INFORMATION cells
+  //! Straighten the grid path where that costs no more (core::shortcutPath, path_shortcut.h).
+  bool shortcut_path = true;
   //! @throws std::invalid_argument naming the parameter.
   void validate() const;
 };
@@ -29,8 +31,8 @@ struct GlobalPlan
 {
   bool ok = false;
   std::string reason;  // why no path (start/goal off the map, goal blocked, unreachable)
-  Path2 path;  // world (costmap frame), m, start ... goal (cell centres, goal exact)
-  double cost = 0.0;  // accumulated A* cost (m-equivalent)
+  Path2 path;  // world (costmap frame), m, start ... goal (cell centres or, shortcut, about a cell apart; goal exact)
+  double cost = 0.0;  // cost of `path` (m-equivalent): the A* cost, or pathCost() of the shortcut path
   std::size_t expanded = 0;  // cells expanded
 };
 

@@ -46,7 +46,7 @@ struct NavigatorParams
   bool publish_candidates = true;  // publish ~candidate_trajectories (markers)
   std::string people_topic = "people";  // human_tracker/People for the DWA's people prediction
   double people_timeout = 1.0;  // s, people older than this are not predicted, > 0
-  double replan_hysteresis = 0.2;  // fraction a new global plan must be cheaper to replace the followed one, [0, 1)
+  double replan_hysteresis = 0.5;  // fraction of the followed plan's excess cost a new plan must save, [0, 1)
   double blocked_goal_radius = 0.8;  // m, a tracked person this close to the goal blocks it (wait, not abort), >= 0
   double people_blocked_patience = 60.0;  // s the robot waits while people block the goal or the route, > 0
   //! @throws std::invalid_argument naming the parameter.
