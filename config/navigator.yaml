@@ -147,6 +147,20 @@ DWASocialPlannerROS:
   progress_weight: 0.0
   # m, >= 0, default 0.25.
   progress_norm_floor: 0.25
+  # Stall relaxation: while following a plan the robot commanded |v| < 0.05 m/s for this long (standing
+  # at the edge of a standing group's personal space, every forward trajectory costing more than it
+  # earns), the weights of social, predicted_social and passing are scaled by stall_relax_factor, again
+  # after each further stall_time, down to stall_min_scale; restored once the robot moved
+  # stall_resume_distance (or a new goal). Bodies, predicted_social's body + margin rejection and
+  # admissibility stay. Not while waiting for people (every trajectory refused) nor with a person on the
+  # goal (blocked_goal_radius). s, >= 0 (0 = off), default 5.0.
+  stall_time: 5.0
+  # (0, 1), default 0.5.
+  stall_relax_factor: 0.5
+  # (0, 1], default 0.125.
+  stall_min_scale: 0.125
+  # m, > 0, default 0.5.
+  stall_resume_distance: 0.5
 
 # --- global planner (A* over the global costmap) ---------------------------------------------------------
 global_planner:

@@ -81,7 +81,7 @@ PlanResult zeroResult(PlanStatus status, std::string reason)
 }
 }  // namespace
 
-Planner::Planner(const PlannerParams& params) : params_(params)
+Planner::Planner(const PlannerParams& params) : params_(params), stall_(params.stall)
 {
   params_.validate();
   buildCritics();
@@ -142,6 +142,16 @@ void Planner::setParams(const PlannerParams& params)
   static_cast<critics::PassingSideCritic*>(scorer_.find("passing"))
       ->setParams(params_.passing_offset, passingFloor(), params_.prediction);
   view_.setOptions(params_.unknown_is_lethal, params_.clearance_max);
+  stall_.setParams(params_.stall);
+  applySocialScale(social_scale_);
+}
+
+void Planner::applySocialScale(double scale)
+{
+  social_scale_ = scale;
+  scorer_.find("social")->setWeight(params_.weights.social * scale);
+  scorer_.find("predicted_social")->setWeight(params_.weights.predicted_social * scale);
+  scorer_.find("passing")->setWeight(params_.weights.passing * scale);
 }
 
 PeopleInput Planner::setPeople(const std::vector<PredictedPerson>& people)
@@ -168,6 +178,8 @@ void Planner::setGoal(const Pose2& goal)
   xy_latched_ = false;
   scorer_.reset();
   rememberCommand(false, 0.0);
+  stall_.reset();
+  applySocialScale(1.0);
 }
 
 void Planner::moveGoal(const Pose2& goal)
@@ -272,6 +284,15 @@ std::string Planner::summariseRejections() const
 
 PlanResult Planner::computeVelocityCommands(const Pose2& robot, double v, double w,
                                             const social_layer::core::GridView& grid)
+{
+  applySocialScale(stall_.scale());
+  const PlanResult r = computeCommand(robot, v, w, grid);
+  if (r.status != PlanStatus::kInvalidInput)
+    stall_.update(params_.control_period, r.status == PlanStatus::kFollowing, r.v, robot);
+  return r;
+}
+
+PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const social_layer::core::GridView& grid)
 {
   candidate_count_ = 0;
   table_.reset(0, scorer_.size());

@@ -40,6 +40,7 @@ void PlannerParams::validate() const
   requireParam(oscillation_reset_dist > 0.0, "oscillation_reset_dist", oscillation_reset_dist, "> 0 (m)");
   requireParam(oscillation_reset_angle > 0.0, "oscillation_reset_angle", oscillation_reset_angle, "> 0 (rad)");
   prediction.validate();
+  stall.validate();
 }
 
 }  // namespace core

@@ -462,6 +462,9 @@ core::PlanResult Navigator::controlOnce(bool first_cycle)
   const std::vector<core::PredictedPerson> people = peopleAt(ros::Time::now());
   std::lock_guard<std::mutex> planner_lock(planner_mutex_);
   const core::PeopleInput people_in = planner_->setPeople(people);
+  // No relaxing of personal spaces to reach a goal a person stands on: that is a wait, not a stall.
+  planner_->allowStallRelaxation(params_.blocked_goal_radius <= 0.0 ||
+                                 core::personOnGoal(goal_local, people, params_.blocked_goal_radius) < 0);
   if (people_in.skipped_non_finite > 0)
     ROS_WARN_THROTTLE(2.0, "navigator: %zu people with non-finite position or velocity not predicted",
                       people_in.skipped_non_finite);

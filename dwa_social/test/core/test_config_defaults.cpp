@@ -100,6 +100,10 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "jerk_lim_theta", d.jerk_lim_theta },
     { "progress_weight", d.weights.progress },
     { "progress_norm_floor", d.progress_norm_floor },
+    { "stall_time", d.stall.stall_time },
+    { "stall_relax_factor", d.stall.relax_factor },
+    { "stall_min_scale", d.stall.min_scale },
+    { "stall_resume_distance", d.stall.resume_distance },
   };
   EXPECT_EQ(y.size(), expected.size()) << "navigator.yaml has keys the struct does not know (or lacks some)";
   for (const auto& kv : expected)

@@ -355,3 +355,33 @@ TEST(Scenario, AngularJerkLimitSmoothsTheCommandPastAJitteringPerson)
   EXPECT_LE(omegaSignFlips(with), omegaSignFlips(without) + 2);
   EXPECT_GT(with.min_person_distance, without.min_person_distance - 0.1);
 }
+
+// A 3.48 m corridor with five people standing on a circle against the left wall, leaving a 1.40 m gap
+// by the right wall (dev suite world standing_group_1002, simulator people as they stood). Without the
+// stall relaxation the robot stops at the edge of the group's personal spaces (every forward
+// trajectory costs more than the velocity term pays) and never arrives; with it (the default) it
+// passes through the gap, never touching a body.
+TEST(Scenario, StallRelaxationLetsTheRobotThroughTheGapBesideAStandingGroup)
+{
+  const std::vector<Box> walls = { Box{ 0.0, 0.0, 14.0, 1.26 }, Box{ 0.0, 4.74, 14.0, 6.0 } };  // free y in [1.26, 4.74]
+  const auto group = [](double) {
+    std::vector<sl::PersonState> g;
+    for (const auto& p : { std::pair<double, double>{ 7.7, 4.3 }, { 6.852, 4.129 }, { 6.753, 3.27 }, { 7.539, 2.91 },
+                           { 8.124, 3.547 } })
+      g.push_back(sl::PersonState{ p.first, p.second, 0.0, 0.0 });
+    return g;
+  };
+  dwa_social::core::PlannerParams off = World::plannerParams(), on = World::plannerParams();
+  off.stall.stall_time = 0.0;
+  World a(walls, true, 14.0), b(walls, true, 14.0);
+  a.predictPeople(true);
+  b.predictPeople(true);
+  const Outcome frozen = a.run(Pose2{ 1.5, 3.0, 0.0 }, Pose2{ 11.6, 3.0, 0.0 }, 60.0, group, off);
+  const Outcome passed = b.run(Pose2{ 1.5, 3.0, 0.0 }, Pose2{ 11.6, 3.0, 0.0 }, 60.0, group, on);
+  std::printf("stall relaxation off: reached %d, ended at x %.2f; on: reached %d in %.1f s, min person distance %.2f m\n",
+              frozen.reached, frozen.poses.back().x, passed.reached, passed.time, passed.min_person_distance);
+  EXPECT_FALSE(frozen.reached) << "scenario sanity: the robot should freeze without the relaxation";
+  ASSERT_TRUE(passed.reached) << "ended at " << passed.poses.back().x << ", " << passed.poses.back().y;
+  EXPECT_GT(passed.min_person_distance, 0.25 + World::kRobotRadius);
+  EXPECT_GT(passed.min_box_distance, World::kRobotRadius);
+}

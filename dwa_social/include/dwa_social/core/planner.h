@@ -86,12 +86,18 @@ public:
   const CostmapView& view() const { return view_; }
   //! Did the last cycle have to drop the angular-jerk window (nothing admissible inside it)?
   bool jerkWindowDropped() const { return jerk_window_dropped_; }
+  //! Let the stall relaxation scale the social critics (default), or not (e.g. a person on the goal).
+  void allowStallRelaxation(bool allowed) { stall_.allow(allowed); }
+  //! Scale the social critics' weights had in the last cycle (1 = not relaxed).
+  double socialScale() const { return social_scale_; }
 
 private:
   void buildCritics();
   double smoothnessFloor() const;  // rad/s, acc_lim_theta * control_period
   double passingFloor() const;  // m*s, passing_offset * sim_time
   PlanResult rotateToGoal(const Pose2& robot, double v, double w);
+  //! computeVelocityCommands without the stall relaxation's bookkeeping.
+  PlanResult computeCommand(const Pose2& robot, double v, double w, const social_layer::core::GridView& grid);
   std::string summariseRejections() const;
   double distanceToCollision(const Trajectory& traj, const FootprintStats& stats) const;
   //! Every candidate was rejected: is a person what blocks the way (a predicted_social rejection, or a
@@ -101,6 +107,8 @@ private:
   int evaluateWindow(const Pose2& robot, const VelocityWindow& win);
   //! Remember the command sent (the jerk window's memory); `following` false forgets it.
   void rememberCommand(bool following, double w);
+  //! Weights of social, predicted_social and passing = configured x scale.
+  void applySocialScale(double scale);
 
   PlannerParams params_;
   CostmapView view_;
@@ -118,6 +126,8 @@ private:
   double last_w_ = 0.0;  // rad/s, last commanded w
   double last_alpha_ = 0.0;  // rad/s^2, (last w - the one before) / control period
   bool jerk_window_dropped_ = false;  // the last cycle fell back to the full V_d window
+  StallRelaxation stall_;
+  double social_scale_ = 1.0;
 };
 
 }  // namespace core

@@ -4,6 +4,7 @@
 #include "dwa_social/core/kinematic_limits.h"
 #include "dwa_social/core/people_prediction.h"
 #include "dwa_social/core/rollout.h"
+#include "dwa_social/core/stall_relaxation.h"
 
 namespace dwa_social
 {
@@ -58,6 +59,8 @@ struct PlannerParams
   //! within the angularJerkWindow of the last two commands (dropped for a cycle when that leaves no
   //! admissible trajectory); 0 = off, >= 0.
   double jerk_lim_theta = 0.0;
+  //! Relaxing the social critics' weights when the robot stands still while following (stall_relaxation.h).
+  StallRelaxationParams stall;
   PredictionParams prediction;  // predictive social critic (personal_space: the social layer's values)
 
   //! @throws std::invalid_argument naming the parameter and the allowed range.
