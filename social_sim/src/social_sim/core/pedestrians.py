@@ -122,7 +122,7 @@ class PedestrianParams:
     anisotropy: float = 0.35            # lambda in [0, 1]: weight of people behind relative to ahead
     person_radius: float = 0.25         # m, body radius used by the social force
     wall_strength: float = 10.0         # m/s^2, A of the obstacle repulsion
-    wall_range: float = 0.2             # m, B of the obstacle repulsion
+    wall_range: float = 0.1             # m, B of the obstacle repulsion (published 0.08-0.6)
     robot_strength: float = 2.66        # m/s^2, A_r of the robot repulsion (Ferrer et al. 2013)
     robot_range: float = 0.79           # m, B_r of the robot repulsion (Ferrer et al. 2013)
     robot_anisotropy: float = 0.59      # lambda_r in [0, 1] of the robot repulsion (Ferrer et al. 2013)
