@@ -147,6 +147,13 @@ DWASocialPlannerROS:
   progress_weight: 0.0
   # m, >= 0, default 0.25.
   progress_norm_floor: 0.25
+  # Evasion: when the chosen command (or standing still) would let a person, predicted with constant
+  # velocity, come within body_radius + predicted_social_margin + the robot's radius, take instead the
+  # trajectory refused by nothing but predicted_social (no obstacle, admissible) that keeps the largest
+  # predicted distance, if it keeps >= 0.05 m more: the robot gets out of the way of a walker who will
+  # not yield (an inattentive overtaker) instead of stopping in its line. Needs
+  # predicted_social_weight > 0. bool, default true.
+  evade_people: true
   # Stall relaxation: while following a plan the robot commanded |v| < 0.05 m/s for this long (standing
   # at the edge of a standing group's personal space, every forward trajectory costing more than it
   # earns), the weights of social, predicted_social and passing are scaled by stall_relax_factor, again

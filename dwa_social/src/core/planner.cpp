@@ -7,6 +7,7 @@
 
 #include "dwa_social/core/admissible_velocities.h"
 #include "dwa_social/core/dynamic_window.h"
+#include "dwa_social/core/evasion.h"
 #include "dwa_social/critics/clearance.h"
 #include "dwa_social/critics/heading.h"
 #include "dwa_social/critics/oscillation.h"
@@ -49,6 +50,8 @@ namespace
 {
 //! m/s, below this measured speed the angular-jerk window is not applied.
 constexpr double kJerkMinSpeed = 0.1;
+//! m, an evasive trajectory must keep at least this much more predicted distance than the command it replaces.
+constexpr double kEvasionGain = 0.05;
 
 bool finitePose(const Pose2& p)
 {
@@ -355,6 +358,22 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
     jerk_window_dropped_ = true;
     best = evaluateWindow(robot, full);
   }
+  double kept = 0.0;
+  const int evasive = evasiveCandidate(robot, best, kept);
+  if (evasive >= 0)
+  {
+    PlanResult r;
+    r.status = PlanStatus::kFollowing;
+    r.v = candidates_[static_cast<std::size_t>(evasive)].v;
+    r.w = candidates_[static_cast<std::size_t>(evasive)].w;
+    r.best = evasive;
+    std::ostringstream why;
+    why << "evading: a person is predicted to come within " << kept << " m of the robot otherwise";
+    r.reason = why.str();
+    scorer_.onCommand(robot, r.v, r.w);
+    rememberCommand(true, r.w);
+    return r;
+  }
   if (best < 0)
   {
     rememberCommand(false, 0.0);
@@ -372,6 +391,35 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
   scorer_.onCommand(robot, r.v, r.w);
   rememberCommand(true, r.w);
   return r;
+}
+
+int Planner::evasiveCandidate(const Pose2& robot, int best, double& kept_distance) const
+{
+  if (!params_.evade_people || people_.empty() || params_.weights.predicted_social <= 0.0 || candidate_count_ == 0)
+    return -1;
+  const double horizon = params_.prediction.horizon;
+  const double reach = params_.prediction.personal_space.body_radius + params_.prediction.margin +
+                       view_.footprint().circumscribed_radius;
+  const Trajectory& any = candidates_[0];
+  kept_distance = best >= 0 ? minPredictedDistance(candidates_[static_cast<std::size_t>(best)], people_, horizon)
+                            : minPredictedDistanceStanding(robot, any.duration(), any.dt, people_, horizon);
+  if (kept_distance > reach)
+    return -1;  // nobody comes too near with the normal command
+  int pick = -1;
+  double pick_distance = kept_distance + kEvasionGain;
+  for (std::size_t i = 0; i < candidate_count_; ++i)
+  {
+    // only trajectories nothing but the prediction refused (no obstacle, admissible, no oscillation)
+    if (table_.rejected(i) && std::string(table_.rejection(i).critic) != "predicted_social")
+      continue;
+    const double d = minPredictedDistance(candidates_[i], people_, horizon);
+    if (d > pick_distance)
+    {
+      pick_distance = d;
+      pick = static_cast<int>(i);
+    }
+  }
+  return pick;
 }
 
 int Planner::evaluateWindow(const Pose2& robot, const VelocityWindow& win)

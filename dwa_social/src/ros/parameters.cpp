@@ -21,7 +21,7 @@ const std::set<std::string>& plannerKeys()
     "predicted_social_weight", "prediction_horizon", "predicted_social_margin", "predicted_social_norm_floor",
     "smoothness_weight", "passing_weight", "passing_offset", "yield_distance", "jerk_lim_theta",
     "progress_weight", "progress_norm_floor", "stall_time", "stall_relax_factor", "stall_min_scale",
-    "stall_resume_distance"
+    "stall_resume_distance", "evade_people"
   };
   return keys;
 }
@@ -73,6 +73,7 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   p.passing_offset = sp::getDouble(nh, "passing_offset", p.passing_offset);
   p.yield_distance = sp::getDouble(nh, "yield_distance", p.yield_distance);
   p.jerk_lim_theta = sp::getDouble(nh, "jerk_lim_theta", p.jerk_lim_theta);
+  p.evade_people = sp::getBool(nh, "evade_people", p.evade_people);
   p.stall.stall_time = sp::getDouble(nh, "stall_time", p.stall.stall_time);
   p.stall.relax_factor = sp::getDouble(nh, "stall_relax_factor", p.stall.relax_factor);
   p.stall.min_scale = sp::getDouble(nh, "stall_min_scale", p.stall.min_scale);

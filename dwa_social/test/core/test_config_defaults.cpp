@@ -104,6 +104,7 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "stall_relax_factor", d.stall.relax_factor },
     { "stall_min_scale", d.stall.min_scale },
     { "stall_resume_distance", d.stall.resume_distance },
+    { "evade_people", d.evade_people ? 1.0 : 0.0 },
   };
   EXPECT_EQ(y.size(), expected.size()) << "navigator.yaml has keys the struct does not know (or lacks some)";
   for (const auto& kv : expected)

@@ -385,3 +385,31 @@ TEST(Scenario, StallRelaxationLetsTheRobotThroughTheGapBesideAStandingGroup)
   EXPECT_GT(passed.min_person_distance, 0.25 + World::kRobotRadius);
   EXPECT_GT(passed.min_box_distance, World::kRobotRadius);
 }
+
+// An inattentive walker catches up from behind along the robot's line in a 2.9 m corridor (dev suite
+// world overtaken_1001: 1.56 m/s, starting 2.1 m behind once the robot is under way) and does not
+// yield. Without evasion the predicted_social critic refuses every forward trajectory, the robot stops
+// in the walker's line and is walked into; with it (the default) the robot moves out of the line.
+TEST(Scenario, EvasionGetsTheRobotOutOfTheWayOfAnInattentiveOvertaker)
+{
+  const std::vector<Box> walls = { Box{ 0.0, 0.0, 16.0, 1.55 }, Box{ 0.0, 4.45, 16.0, 6.0 } };  // y in [1.55, 4.45]
+  // starts walking at t = 4 s from x = 0.5 (the robot is then near x = 2.3), on the robot's line
+  const auto walker = [](double t) {
+    const double x = t < 4.0 ? 0.5 : 0.5 + 1.56 * (t - 4.0);
+    return std::vector<sl::PersonState>{ sl::PersonState{ x, 2.95, t < 4.0 ? 0.0 : 1.56, 0.0 } };
+  };
+  dwa_social::core::PlannerParams off = World::plannerParams(), on = World::plannerParams();
+  off.evade_people = false;
+  World a(walls, true, 16.0), b(walls, true, 16.0);
+  a.predictPeople(true);
+  b.predictPeople(true);
+  const Outcome stopped = a.run(Pose2{ 1.5, 3.0, 0.0 }, Pose2{ 14.0, 3.0, 0.0 }, 60.0, walker, off);
+  const Outcome evaded = b.run(Pose2{ 1.5, 3.0, 0.0 }, Pose2{ 14.0, 3.0, 0.0 }, 60.0, walker, on);
+  const double contact = 0.25 + World::kRobotRadius;
+  std::printf("overtaker: evasion off min distance %.2f m, on %.2f m (contact below %.2f), reached %d / %d\n",
+              stopped.min_person_distance, evaded.min_person_distance, contact, stopped.reached, evaded.reached);
+  EXPECT_LT(stopped.min_person_distance, contact) << "scenario sanity: without evasion the walker runs into the robot";
+  EXPECT_GT(evaded.min_person_distance, contact);
+  EXPECT_GT(evaded.min_box_distance, World::kRobotRadius);
+  EXPECT_TRUE(evaded.reached);
+}

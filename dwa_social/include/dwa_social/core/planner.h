@@ -103,6 +103,9 @@ private:
   //! Every candidate was rejected: is a person what blocks the way (a predicted_social rejection, or a
   //! tracked person within yield_distance of the robot)?
   bool blockedByPeople(const Pose2& robot) const;
+  //! Evasion (evasion.h): the candidate to take instead of `best` (-1: keep `best`) when what `best`
+  //! (or standing still, best < 0) does lets a predicted person come within the rejection distance.
+  int evasiveCandidate(const Pose2& robot, int best, double& kept_distance) const;
   //! Roll out, check and score every (v, w) sample of `win`; returns the best index (or -1).
   int evaluateWindow(const Pose2& robot, const VelocityWindow& win);
   //! Remember the command sent (the jerk window's memory); `following` false forgets it.

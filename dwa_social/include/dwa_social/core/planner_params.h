@@ -59,6 +59,8 @@ struct PlannerParams
   //! within the angularJerkWindow of the last two commands (dropped for a cycle when that leaves no
   //! admissible trajectory); 0 = off, >= 0.
   double jerk_lim_theta = 0.0;
+  //! Evade a person predicted to walk into the robot instead of stopping in its way (evasion.h).
+  bool evade_people = true;
   //! Relaxing the social critics' weights when the robot stands still while following (stall_relaxation.h).
   StallRelaxationParams stall;
   PredictionParams prediction;  // predictive social critic (personal_space: the social layer's values)

@@ -1,0 +1,44 @@
+// Predicted distances used by the evasion (core/evasion.h), ROS-free.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "dwa_social/core/evasion.h"
+
+using namespace dwa_social::core;
+namespace sl = social_layer::core;
+
+namespace
+{
+Trajectory straight(double v, double dt, int n)
+{
+  Trajectory t;
+  t.v = v;
+  t.dt = dt;
+  for (int k = 0; k <= n; ++k)
+    t.poses.push_back(Pose2{ v * dt * k, 0.0, 0.0 });
+  return t;
+}
+}  // namespace
+
+TEST(Evasion, StandingStillInTheLineOfAWalkerFromBehindIsReached)
+{
+  // walker 2 m behind at 1.5 m/s: reaches the standing robot after 1.33 s
+  const std::vector<PredictedPerson> people{ PredictedPerson{ sl::PersonState{ -2.0, 0.0, 1.5, 0.0 }, 0.0 } };
+  EXPECT_NEAR(minPredictedDistanceStanding(Pose2{}, 1.7, 0.1, people, 3.0), 0.0, 0.16);
+  // driving away at 0.5 m/s for 1.7 s keeps more distance (2 - 1.0 * 1.7 = 0.3 m)
+  EXPECT_NEAR(minPredictedDistance(straight(0.5, 0.1, 17), people, 3.0), 0.3, 1e-9);
+  // a horizon shorter than the meeting hides it
+  EXPECT_NEAR(minPredictedDistanceStanding(Pose2{}, 1.7, 0.1, people, 0.5), 1.25, 1e-9);
+}
+
+TEST(Evasion, AgeAdvancesThePredictionAndNonFiniteOrNobodyIsFarAway)
+{
+  std::vector<PredictedPerson> people{ PredictedPerson{ sl::PersonState{ -2.0, 1.0, 1.0, 0.0 }, 1.0 } };
+  // measured 1 s ago: now at x = -1, 1 m beside the line; nearest at t = 1 s (x = 0): 1 m
+  EXPECT_NEAR(minPredictedDistanceStanding(Pose2{}, 2.0, 0.1, people, 3.0), 1.0, 1e-9);
+  people.push_back(PredictedPerson{ sl::PersonState{ std::nan(""), 0.0, 0.0, 0.0 }, 0.0 });
+  EXPECT_NEAR(minPredictedDistanceStanding(Pose2{}, 2.0, 0.1, people, 3.0), 1.0, 1e-9);
+  EXPECT_TRUE(std::isinf(minPredictedDistance(straight(0.3, 0.1, 10), {}, 3.0)));
+}
