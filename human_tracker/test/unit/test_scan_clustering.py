@@ -117,3 +117,67 @@ def test_scan_geometry_problem_accepts_consistent_scans_and_names_the_mismatch()
     assert "0" in scan_geometry_problem(10, -1.0, 1.0, 0.0)
     assert "non-finite" in scan_geometry_problem(10, float("nan"), 1.0, 0.01)
     assert scan_geometry_problem(10, -1.0, 1.0, -0.01) is not None   # wrong sign of increment
+
+
+# --- D3 (issue 12): float32 scan angles, both 360-degree conventions -------------------------------
+F32 = np.float32
+
+
+def f32_layout(n, angle_min, span, last_is_angle_max=True):
+    """Angles of an n-beam scan as a driver publishes them (float32 message fields), as Python floats.
+
+    ``last_is_angle_max``: angle_max = angle_min + (n - 1) inc (the last beam); otherwise
+    angle_max = angle_min + n inc (one increment past it, the usual 360-degree form).
+    """
+    inc = span / (n - 1 if last_is_angle_max else n)
+    angle_max = angle_min + (n - 1 if last_is_angle_max else n) * inc
+    return n, float(F32(angle_min)), float(F32(angle_max)), float(F32(inc))
+
+
+def test_ld19_layout_minus_pi_to_pi_with_450_beams_is_accepted():
+    # angle_max = angle_min + n * inc: 451 implied beams in exact arithmetic, 450.99997 in float32.
+    assert scan_geometry_problem(450, float(F32(-math.pi)), float(F32(math.pi)),
+                                 float(F32(2 * math.pi / 450))) is None
+
+
+@pytest.mark.parametrize("n", [360, 720, 1440])
+@pytest.mark.parametrize("last_is_angle_max", [True, False])
+def test_rplidar_layouts_0_to_2pi_are_accepted_in_both_conventions(n, last_is_angle_max):
+    # The full circle split into n beams: angle_max = 2 pi (one past the last beam) or 2 pi - inc.
+    inc = 2 * math.pi / n
+    angle_max = 2 * math.pi - (inc if last_is_angle_max else 0.0)
+    assert scan_geometry_problem(n, 0.0, float(F32(angle_max)), float(F32(inc))) is None
+    # ... and clockwise (negative increment), as some RPLIDAR drivers publish it
+    assert scan_geometry_problem(n, float(F32(angle_max)), 0.0, float(F32(-inc))) is None
+
+
+@pytest.mark.parametrize("n", [1081, 1080, 721])
+def test_hokuyo_layouts_plus_minus_135_deg_are_accepted(n):
+    # UST-10LX / UTM-30LX: 1081 beams over 270 deg, angle_max = the last beam; 1080 = one short.
+    assert scan_geometry_problem(*f32_layout(n, -math.radians(135), math.radians(270))) is None
+    assert scan_geometry_problem(*f32_layout(n, -math.radians(135), math.radians(270), False)) is None
+
+
+def test_one_beam_short_sweep_400_to_499_beams_in_float32_is_accepted():
+    # The documented tolerance (one beam) at its edge: n beams, angles implying n + 1 (was: 83 of 100
+    # refused by the float32 rounding).
+    refused = [n for n in range(400, 500)
+               for angle_min, span in ((-math.pi, 2 * math.pi), (0.0, 2 * math.pi), (-2.0, 4.0))
+               if scan_geometry_problem(*f32_layout(n, angle_min, span, last_is_angle_max=False))]
+    assert refused == []
+    # float32 arithmetic in the driver: angle_max = angle_min + n * inc computed in float32
+    for n in range(400, 500):
+        inc = F32(2 * math.pi / n)
+        assert scan_geometry_problem(n, float(F32(-math.pi)), float(F32(-math.pi) + F32(n) * inc),
+                                     float(inc)) is None, n
+
+
+def test_float32_slack_never_accepts_two_beams_off():
+    for n in range(400, 500):
+        for delta in (-2, 2):
+            args = f32_layout(n, -math.pi, 2 * math.pi)
+            assert scan_geometry_problem(n + delta, *args[1:]) is not None, (n, delta)
+    # Hokuyo with a long beam array
+    args = f32_layout(1081, -math.radians(135), math.radians(270))
+    assert scan_geometry_problem(1083, *args[1:]) is not None
+    assert scan_geometry_problem(1079, *args[1:]) is not None

@@ -17,8 +17,12 @@ from typing import Optional
 import numpy as np
 
 #: Tolerance (beams) when checking ``len(ranges)`` against angle_min/max/increment: drivers disagree on
-#: whether ``angle_max`` is the last beam's angle or one increment past it.
+#: whether ``angle_max`` is the last beam's angle (``angle_min + (n - 1) inc``) or one increment past
+#: it (``angle_min + n inc``, e.g. LD19: -pi..pi with 450 beams). Float32 rounding comes on top (see
+#: :func:`beam_count_epsilon`).
 BEAM_COUNT_TOLERANCE = 1
+#: float32 machine epsilon (2^-23): LaserScan angles are float32.
+FLOAT32_EPS = float(np.finfo(np.float32).eps)
 
 
 @dataclass(frozen=True)
@@ -74,6 +78,18 @@ class ScanClusters:
                             np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64))
 
 
+def beam_count_epsilon(angle_min: float, angle_max: float, angle_increment: float) -> float:
+    """Float32 rounding slack of the beam count implied by a scan's angles, beams.
+
+    ``(angle_max - angle_min) / angle_increment`` computed from float32-rounded angles is off by at
+    most ``2^-24 (|angle_min| + |angle_max| + |angle_max - angle_min|) / |angle_increment|`` beams;
+    this returns 16 times that (float32 arithmetic in the driver, e.g. ``angle_min + n * inc``), plus
+    1e-6. For a 450-beam LD19 scan it is about 1e-3 beams, far below one beam.
+    """
+    span = abs(angle_max - angle_min)
+    return 1e-6 + 8.0 * FLOAT32_EPS * (abs(angle_min) + abs(angle_max) + span) / abs(angle_increment)
+
+
 def scan_geometry_problem(n_ranges: int, angle_min: float, angle_max: float,
                           angle_increment: float) -> Optional[str]:
     """Say what is wrong with a scan's geometry, or ``None`` when it is consistent.
@@ -100,8 +116,12 @@ def scan_geometry_problem(n_ranges: int, angle_min: float, angle_max: float,
         return "angle_increment is 0"
     if n_ranges == 1:
         return None
+    # float64 throughout; the message fields are float32, so each angle carries a relative rounding
+    # error of up to 2^-24 (and drivers often compute angle_max in float32 arithmetic): allow for it.
+    angle_min, angle_max, angle_increment = float(angle_min), float(angle_max), float(angle_increment)
     expected = (angle_max - angle_min) / angle_increment + 1.0
-    if expected < 0 or abs(n_ranges - expected) > BEAM_COUNT_TOLERANCE + 1e-6:
+    if expected < 0 or abs(n_ranges - expected) > BEAM_COUNT_TOLERANCE + beam_count_epsilon(
+            angle_min, angle_max, angle_increment):
         return (f"{n_ranges} ranges but angle_min={angle_min:.6f}, angle_max={angle_max:.6f}, "
                 f"angle_increment={angle_increment:.8f} imply {expected:.1f} beams")
     return None
