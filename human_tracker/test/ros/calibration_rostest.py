@@ -25,8 +25,11 @@ from test_calibration import (K, MARKER_HEIGHT, TRUE_OFFSET, facing_rotation, re
 
 
 class CalibrationNodeTest(unittest.TestCase):
-    def test_node_writes_known_offsets_and_exits(self):
+    @classmethod
+    def setUpClass(cls):
         rospy.init_node("calibration_rostest")
+
+    def test_node_writes_known_offsets_and_exits(self):
         tmp = tempfile.TemporaryDirectory(prefix="calibration_rostest_")
         out_yaml, out_launch = Path(tmp.name) / "c.yaml", Path(tmp.name) / "c.launch"
         node = roslib.packages.find_node("human_tracker", "calibrate_camera_lidar")[0]
@@ -46,6 +49,24 @@ class CalibrationNodeTest(unittest.TestCase):
         np.testing.assert_allclose([data["translation_m"][k] for k in "xyz"], TRUE_OFFSET, atol=0.01)
         self.assertEqual(data["frames"], 5)
         self.assertIn('type="static_transform_publisher"', out_launch.read_text())
+        tmp.cleanup()
+
+    def test_node_refuses_an_existing_output_without_force_and_a_bad_frame(self):
+        tmp = tempfile.TemporaryDirectory(prefix="calibration_rostest_")
+        existing = Path(tmp.name) / "c.yaml"
+        existing.write_text("old")
+        node = roslib.packages.find_node("human_tracker", "calibrate_camera_lidar")[0]
+        out = subprocess.run([node, "__name:=calibrate_refuse", f"_output_yaml:={existing}",
+                              f"_output_launch:={Path(tmp.name) / 'c.launch'}"],
+                             capture_output=True, text=True, timeout=30)
+        self.assertEqual(out.returncode, 1)
+        self.assertIn(str(existing), out.stdout + out.stderr)
+        self.assertEqual(existing.read_text(), "old")
+        out = subprocess.run([node, "__name:=calibrate_refuse", '_child_frame:=cam"x',
+                              f"_output_yaml:={Path(tmp.name) / 'd.yaml'}"],
+                             capture_output=True, text=True, timeout=30)
+        self.assertEqual(out.returncode, 1)
+        self.assertIn("child_frame", out.stdout + out.stderr)
         tmp.cleanup()
 
     @staticmethod

@@ -225,3 +225,86 @@ def test_offline_script_has_help_and_refuses_missing_bag(tmp_path):
     missing = subprocess.run([sys.executable, str(script), "--bag", str(tmp_path / "none.bag")],
                              capture_output=True, text=True, timeout=60)
     assert missing.returncode == 2 and "none.bag not found" in missing.stderr
+
+
+# --- D4 (issue 12): frame names, XML escaping, output paths ----------------------------------------
+def _result():
+    acc = CalibrationAccumulator(PARAMS)
+    acc.offsets, acc.tilts = [np.array([0.1, -0.03, 0.2])], [0.0]
+    return acc.result()
+
+
+@pytest.mark.parametrize("bad", ['laser" evil="1', "laser\tcam", "laser cam", "la<ser", "a&b", "1laser",
+                                 "~laser", "laser/", "a//b", "", "/", "läser", "laser\n"])
+@pytest.mark.parametrize("key", ["parent_frame", "child_frame"])
+def test_frames_must_be_ros_graph_names(key, bad):
+    with pytest.raises(ParameterError, match=key):
+        from_mapping(CalibrationParams, {key: bad})
+
+
+@pytest.mark.parametrize("good", ["laser", "/laser", "robot1/laser_frame", "base_link", "L2"])
+def test_legal_graph_names_are_accepted(good):
+    assert from_mapping(CalibrationParams, {"parent_frame": good}).parent_frame == good
+
+
+def test_parent_and_child_frame_must_differ():
+    with pytest.raises(ParameterError, match="child_frame"):
+        from_mapping(CalibrationParams, {"parent_frame": "laser", "child_frame": "/laser"})
+
+
+def test_launch_snippet_escapes_every_value_even_unvalidated_ones():
+    import xml.etree.ElementTree as ET
+
+    # Built without validate(): the snippet itself must still be safe.
+    evil = dataclasses.replace(PARAMS, parent_frame='laser"/><node pkg="x" type="rm -rf" name="y',
+                               child_frame="cam&<tab>\t--")
+    text = launch_snippet(_result(), evil)
+    root = ET.fromstring(text)           # well-formed (the comment holds no '--' either)
+    nodes = root.findall("node")
+    assert len(nodes) == 1 and set(nodes[0].attrib) == {"pkg", "type", "name", "args"}
+    assert nodes[0].attrib["args"].split(" ")[6] == evil.parent_frame.split(" ")[0]
+    assert evil.child_frame in nodes[0].attrib["args"]
+    ok = ET.fromstring(launch_snippet(_result(), PARAMS)).find("node").attrib
+    assert ok["args"].endswith("laser camera_link 100") and ok["type"] == "static_transform_publisher"
+
+
+def test_output_paths_need_an_existing_directory_and_force_to_overwrite(tmp_path):
+    from human_tracker.core.calibration import OutputPathError, check_output_paths
+
+    y, l = tmp_path / "c.yaml", tmp_path / "c.launch"
+    with pytest.raises(OutputPathError, match="does not exist"):
+        write_outputs(_result(), PARAMS, str(tmp_path / "no_dir" / "c.yaml"), str(l))
+    assert not l.exists()                        # nothing written when any path is refused
+    with pytest.raises(OutputPathError, match="is a directory"):
+        check_output_paths([str(tmp_path), str(l)])
+    with pytest.raises(OutputPathError, match="same file"):
+        check_output_paths([str(y), str(y)])
+    write_outputs(_result(), PARAMS, str(y), str(l))
+    y.write_text("keep me")
+    with pytest.raises(OutputPathError, match="--force"):
+        write_outputs(_result(), PARAMS, str(y), str(l))
+    assert y.read_text() == "keep me"
+    write_outputs(_result(), PARAMS, str(y), str(l), force=True)
+    assert yaml.safe_load(y.read_text())["frames"] == 1
+    check_output_paths(["/dev/null", "/dev/null"])  # devices are written to, never replaced
+
+
+def test_offline_script_refuses_existing_output_and_missing_directory_before_reading(tmp_path):
+    import subprocess
+    import sys
+
+    script = Path(__file__).resolve().parents[2] / "scripts" / "calibrate_camera_lidar"
+    existing = tmp_path / "c.yaml"
+    existing.write_text("old")
+    run = subprocess.run([sys.executable, str(script), "--bag", str(tmp_path / "none.bag"), "--output-yaml",
+                          str(existing), "--output-launch", str(tmp_path / "c.launch")],
+                         capture_output=True, text=True, timeout=60)
+    assert run.returncode == 2 and "exists" in run.stderr and "--force" in run.stderr
+    assert existing.read_text() == "old"
+    run = subprocess.run([sys.executable, str(script), "--bag", str(tmp_path / "none.bag"), "--output-yaml",
+                          str(tmp_path / "nodir" / "c.yaml")], capture_output=True, text=True, timeout=60)
+    assert run.returncode == 2 and "does not exist" in run.stderr
+    run = subprocess.run([sys.executable, str(script), "--bag", str(tmp_path / "none.bag"), "--force",
+                          "--output-yaml", str(existing), "--output-launch", str(tmp_path / "c.launch")],
+                         capture_output=True, text=True, timeout=60)
+    assert run.returncode == 2 and "none.bag not found" in run.stderr   # --force passes the check

@@ -17,8 +17,12 @@ camera's axes are parallel to the LiDAR's (camera_link x forward, y left, z up).
 from __future__ import annotations
 
 import math
+import os
+import re
 from dataclasses import asdict, dataclass, field
+from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence
+from xml.sax.saxutils import escape, quoteattr
 
 import cv2
 import numpy as np
@@ -28,6 +32,19 @@ from human_tracker.core.params import require
 
 #: Rotation (yaw, pitch, roll) of an optical frame (z forward, x right, y down) in a body frame.
 OPTICAL_YPR = (-math.pi / 2, 0.0, -math.pi / 2)
+
+#: A frame id under the ROS graph resource name rules: '/'-separated names, each a letter followed
+#: by letters, digits or underscores; one leading '/' (tf1 style) allowed, no '~', no trailing '/'.
+_GRAPH_NAME = re.compile(r"/?[A-Za-z][A-Za-z0-9_]*(/[A-Za-z][A-Za-z0-9_]*)*")
+
+
+class OutputPathError(ValueError):
+    """An output path of the calibration cannot be written as asked (the message says why)."""
+
+
+def is_graph_name(value: Any) -> bool:
+    """True when ``value`` is a string following the ROS graph resource name rules (see above)."""
+    return isinstance(value, str) and _GRAPH_NAME.fullmatch(value) is not None
 
 
 @dataclass(frozen=True)
@@ -69,8 +86,11 @@ class CalibrationParams:
                 f"must be finite, got {self.marker_height_above_lidar_m!r}")
         for key in ("parent_frame", "child_frame"):
             value = getattr(self, key)
-            require(isinstance(value, str) and value.strip() != "" and " " not in value, key,
-                    f"must be a frame name without spaces, got {value!r}")
+            require(is_graph_name(value), key,
+                    "must be a frame name following the ROS graph name rules ('/'-separated names of "
+                    f"letters, digits and '_', each starting with a letter), got {value!r}")
+        require(self.parent_frame.lstrip("/") != self.child_frame.lstrip("/"), "child_frame",
+                f"must differ from parent_frame, got {self.child_frame!r} for both")
 
 
 @dataclass(frozen=True)
@@ -267,30 +287,85 @@ def transform_dict(result: CalibrationResult, params: CalibrationParams) -> Dict
 
 
 def launch_snippet(result: CalibrationResult, params: CalibrationParams) -> str:
-    """roslaunch XML publishing the transform with ``tf/static_transform_publisher``."""
+    """roslaunch XML publishing the transform with ``tf/static_transform_publisher``.
+
+    Every value is XML-escaped (attribute values quoted with :func:`xml.sax.saxutils.quoteattr`, the
+    comment's text escaped and free of ``--``), so no parameter can add markup.
+    """
     yaw, pitch, roll = OPTICAL_YPR if params.child_is_optical else (0.0, 0.0, 0.0)
     x, y, z = (float(v) for v in result.offset_m)
+    args = (f"{x:.4f} {y:.4f} {z:.4f} {yaw:.6f} {pitch:.6f} {roll:.6f} "
+            f"{params.parent_frame} {params.child_frame} {params.publish_period_ms}")
+    comment = escape(f"Camera-LiDAR extrinsics from calibrate_camera_lidar ({result.frames} frames, "
+                     f"std x={result.std_m[0]:.4f} y={result.std_m[1]:.4f} z={result.std_m[2]:.4f} m).")
+    while "--" in comment:
+        comment = comment.replace("--", "- -")
     return (
-        "<!-- Camera-LiDAR extrinsics from calibrate_camera_lidar "
-        f"({result.frames} frames, std x={result.std_m[0]:.4f} y={result.std_m[1]:.4f} "
-        f"z={result.std_m[2]:.4f} m). -->\n"
+        f"<!-- {comment} -->\n"
         "<launch>\n"
-        f'  <node pkg="tf" type="static_transform_publisher" name="camera_lidar_tf"\n'
-        f'        args="{x:.4f} {y:.4f} {z:.4f} {yaw:.6f} {pitch:.6f} {roll:.6f} '
-        f'{params.parent_frame} {params.child_frame} {params.publish_period_ms}"/>\n'
+        f'  <node pkg={quoteattr("tf")} type={quoteattr("static_transform_publisher")} '
+        f'name={quoteattr("camera_lidar_tf")}\n'
+        f"        args={quoteattr(args)}/>\n"
         "</launch>\n")
 
 
+def check_output_paths(paths: Sequence[str], force: bool = False) -> None:
+    """Refuse output paths that cannot be written as asked.
+
+    Each path's directory must exist; a path naming a directory is refused; an existing regular file
+    is refused unless ``force`` (devices such as /dev/null are written to, never replaced); two
+    outputs may not be the same regular file.
+
+    Raises
+    ------
+    OutputPathError
+        Naming the path and the problem (and ``--force`` / ``~force`` for an existing file).
+    """
+    seen: Dict[str, str] = {}
+    for raw in paths:
+        if not raw:
+            raise OutputPathError("an output path is empty")
+        path = Path(raw).expanduser()
+        parent = path.parent if str(path.parent) else Path(".")
+        if not parent.is_dir():
+            raise OutputPathError(f"output {raw}: directory {parent} does not exist")
+        if path.is_dir():
+            raise OutputPathError(f"output {raw} is a directory")
+        if path.exists() and path.is_file() and not force:
+            raise OutputPathError(f"output {raw} exists; not overwritten without --force (node: ~force)")
+        key = os.path.realpath(path)
+        if key in seen and (path.is_file() or not path.exists()):
+            raise OutputPathError(f"outputs {seen[key]} and {raw} are the same file")
+        seen[key] = raw
+
+
+def _open_output(path: str, force: bool):
+    """Open for writing: a new file is created exclusively unless ``force`` (no race with the check)."""
+    target = Path(path).expanduser()
+    mode = "w" if force or (target.exists() and not target.is_file()) else "x"
+    try:
+        return open(target, mode, encoding="utf-8")
+    except FileExistsError:
+        raise OutputPathError(f"output {path} exists; not overwritten without --force (node: ~force)") \
+            from None
+
+
 def write_outputs(result: CalibrationResult, params: CalibrationParams, yaml_path: str,
-                  launch_path: str) -> List[str]:
-    """Write the transform YAML and the launch snippet; returns warnings (e.g. a large spread)."""
+                  launch_path: str, force: bool = False) -> List[str]:
+    """Write the transform YAML and the launch snippet; returns warnings (e.g. a large spread).
+
+    The paths are checked first (:func:`check_output_paths`); an existing file is replaced only
+    with ``force``. Raises :class:`OutputPathError` (nothing written) otherwise.
+    """
+    check_output_paths([yaml_path, launch_path], force)
     warnings = [f"std of {axis} is {s:.4f} m > max_spread_m {params.max_spread_m} m: check the set-up"
                 for axis, s in zip("xyz", result.std_m) if s > params.max_spread_m]
     header = ("# Static transform of the camera in the LiDAR frame from calibrate_camera_lidar\n"
               "# (ArUco marker on a box face: dx = d - z_a, dy = x_a, dz = marker height + y_a).\n")
-    with open(yaml_path, "w", encoding="utf-8") as stream:
+    launch = launch_snippet(result, params)
+    with _open_output(yaml_path, force) as stream:
         stream.write(header)
         yaml.safe_dump(transform_dict(result, params), stream, sort_keys=False)
-    with open(launch_path, "w", encoding="utf-8") as stream:
-        stream.write(launch_snippet(result, params))
+    with _open_output(launch_path, force) as stream:
+        stream.write(launch)
     return warnings

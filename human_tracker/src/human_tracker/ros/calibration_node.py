@@ -6,9 +6,12 @@ human_tracker.core.calibration.
 * without ``--bag`` it is a node: subscribes ``camera/color/image_raw`` + ``scan`` (paired by
   ApproximateTimeSynchronizer within ``max_pair_dt_s``) and ``camera/color/camera_info``; after
   ``frames`` usable pairs it writes ``~output_yaml`` and ``~output_launch``, logs the result and exits.
-  Parameters: config/calibration.yaml (CalibrationParams) plus the two output paths.
+  Parameters: config/calibration.yaml (CalibrationParams) plus the two output paths and ``~force``.
 * with ``--bag`` it reads a recorded bag without a ROS master, pairs every image with the scan nearest
   in time and writes the same outputs (``--help`` lists the options).
+
+Output paths are checked before any data is read: their directory must exist and an existing file is
+not replaced without ``--force`` (node: ``~force:=true``).
 """
 from __future__ import annotations
 
@@ -26,12 +29,15 @@ import yaml
 from sensor_msgs.msg import CameraInfo, Image, LaserScan
 
 from human_tracker.core.calibration import (CalibrationAccumulator, CalibrationParams, CalibrationResult,
-                                            MarkerDetector, front_distance, write_outputs)
+                                            MarkerDetector, OutputPathError, check_output_paths,
+                                            front_distance, write_outputs)
 from human_tracker.core.params import ParameterError, from_mapping
 from human_tracker.ros.conversions import ImageEncodingError, image_to_numpy
 
 #: Private parameters of the node that are not calibration parameters.
 OUTPUT_KEYS = {"output_yaml": "camera_lidar_calibration.yaml", "output_launch": "camera_lidar_tf.launch"}
+#: Private bool parameter of the node: replace existing output files (the bag form's --force).
+FORCE_KEY = "force"
 
 
 def calibration_image(msg: Any) -> np.ndarray:
@@ -66,9 +72,12 @@ def describe(result: CalibrationResult) -> str:
 class CalibrationNode:
     """Collects pairs until ``frames`` are used, then writes the outputs and signals shutdown."""
 
-    def __init__(self, params: CalibrationParams, output_yaml: str, output_launch: str) -> None:
+    def __init__(self, params: CalibrationParams, output_yaml: str, output_launch: str,
+                 force: bool = False) -> None:
         self.params = params
         self.output_yaml, self.output_launch = output_yaml, output_launch
+        self.force = force
+        self.failed = False
         self.accumulator = CalibrationAccumulator(params)
         self.detector: Optional[MarkerDetector] = None
         self._lock = threading.Lock()
@@ -105,7 +114,14 @@ class CalibrationNode:
     def finish(self) -> None:
         """Write the YAML and launch snippet and shut the node down."""
         result = self.accumulator.result()
-        for warning in write_outputs(result, self.params, self.output_yaml, self.output_launch):
+        try:
+            warnings = write_outputs(result, self.params, self.output_yaml, self.output_launch, self.force)
+        except (OutputPathError, OSError) as exc:
+            rospy.logerr(f"calibrate_camera_lidar: {describe(result)}; NOT written: {exc}")
+            self.failed = True
+            rospy.signal_shutdown("calibration not written")
+            return
+        for warning in warnings:
             rospy.logwarn(f"calibrate_camera_lidar: {warning}")
         rospy.loginfo(f"calibrate_camera_lidar: {describe(result)}; wrote {self.output_yaml} and "
                       f"{self.output_launch}")
@@ -129,6 +145,8 @@ def parse_args(argv: Optional[List[str]] = None) -> argparse.Namespace:
     parser.add_argument("--output-yaml", default=OUTPUT_KEYS["output_yaml"], help="transform YAML to write")
     parser.add_argument("--output-launch", default=OUTPUT_KEYS["output_launch"],
                         help="launch snippet to write")
+    parser.add_argument("--force", action="store_true",
+                        help="replace existing output files (refused otherwise)")
     return parser.parse_args(argv)
 
 
@@ -144,6 +162,11 @@ def run_bag(args: argparse.Namespace) -> int:
         params = from_mapping(CalibrationParams, values, context=args.params or "")
     except (OSError, ParameterError, yaml.YAMLError) as exc:
         print(f"calibrate_camera_lidar: bad parameters: {exc}", file=sys.stderr)
+        return 2
+    try:
+        check_output_paths([args.output_yaml, args.output_launch], args.force)
+    except OutputPathError as exc:
+        print(f"calibrate_camera_lidar: {exc}", file=sys.stderr)
         return 2
     if not Path(args.bag).is_file():
         print(f"calibrate_camera_lidar: bag {args.bag} not found", file=sys.stderr)
@@ -183,7 +206,12 @@ def run_bag(args: argparse.Namespace) -> int:
     if not acc.done:
         print(f"calibrate_camera_lidar: only {result.frames} of {params.frames} frames usable",
               file=sys.stderr)
-    for warning in write_outputs(result, params, args.output_yaml, args.output_launch):
+    try:
+        warnings = write_outputs(result, params, args.output_yaml, args.output_launch, args.force)
+    except (OutputPathError, OSError) as exc:
+        print(f"calibrate_camera_lidar: {describe(result)}; NOT written: {exc}", file=sys.stderr)
+        return 2
+    for warning in warnings:
         print(f"calibrate_camera_lidar: warning: {warning}", file=sys.stderr)
     print(f"{describe(result)}\nwrote {args.output_yaml} and {args.output_launch}")
     return 0
@@ -194,13 +222,19 @@ def run_node() -> None:
     rospy.init_node("calibrate_camera_lidar")
     values = dict(rospy.get_param("~", {}))
     outputs = {key: str(values.pop(key, default)) for key, default in OUTPUT_KEYS.items()}
+    force = values.pop(FORCE_KEY, False)
     try:
+        if not isinstance(force, bool):
+            raise ParameterError(f"parameter {rospy.get_name()}/{FORCE_KEY} must be a bool, got {force!r}")
         params = from_mapping(CalibrationParams, values, context=rospy.get_name())
-    except ParameterError as exc:
+        check_output_paths([outputs["output_yaml"], outputs["output_launch"]], force)
+    except (ParameterError, OutputPathError) as exc:
         rospy.logfatal(f"calibrate_camera_lidar: {exc}")
         sys.exit(1)
-    CalibrationNode(params, outputs["output_yaml"], outputs["output_launch"])
+    node = CalibrationNode(params, outputs["output_yaml"], outputs["output_launch"], force)
     rospy.spin()
+    if node.failed:
+        sys.exit(1)
 
 
 def main(argv: Optional[List[str]] = None) -> None:
