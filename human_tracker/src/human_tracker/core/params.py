@@ -58,3 +58,18 @@ def require(condition: bool, name: str, message: str) -> None:
     """Raise :class:`ParameterError` ``"<name> <message>"`` unless ``condition`` holds."""
     if not condition:
         raise ParameterError(f"{name} {message}")
+
+
+def topic_name_problem(key: str, resolved: str, namespace: str) -> "str | None":
+    """Why the resolved topic name ``resolved`` of the node's topic ``key`` cannot be used, or None.
+
+    An empty name, or one that resolves to a bare namespace (``/`` or the node's own namespace,
+    e.g. after remapping a topic or setting a ``*_topic`` parameter to ``''``), would make the node
+    talk to a topic nobody publishes; it is refused at startup instead.
+    """
+    ns = "/" + namespace.strip("/")
+    name = (resolved or "").rstrip("/")
+    if not name or name == ns.rstrip("/") or not name.strip("/"):
+        return (f"topic {key} resolves to {resolved!r} (empty or a bare namespace): remap it to a "
+                "real topic name")
+    return None

@@ -32,6 +32,7 @@ from human_tracker.core.calibration import (CalibrationAccumulator, CalibrationP
                                             MarkerDetector, OutputPathError, check_output_paths,
                                             front_distance, write_outputs)
 from human_tracker.core.params import ParameterError, from_mapping
+from human_tracker.core.throttle import KindThrottle, counted
 from human_tracker.ros.conversions import ImageEncodingError, image_to_numpy
 
 #: Private parameters of the node that are not calibration parameters.
@@ -81,6 +82,7 @@ class CalibrationNode:
         self.accumulator = CalibrationAccumulator(params)
         self.detector: Optional[MarkerDetector] = None
         self._lock = threading.Lock()
+        self._throttle = KindThrottle(2.0)
         self.info_sub = rospy.Subscriber("camera/color/camera_info", CameraInfo, self._on_info, queue_size=1)
         image = message_filters.Subscriber("camera/color/image_raw", Image, queue_size=2, buff_size=2 ** 24)
         scan = message_filters.Subscriber("scan", LaserScan, queue_size=5)
@@ -104,7 +106,9 @@ class CalibrationNode:
                 return
             reason = add_pair(self.accumulator, self.detector, image_msg, scan_msg)
             if reason:
-                rospy.logwarn_throttle(2.0, f"calibrate_camera_lidar: pair skipped: {reason}")
+                n = self._throttle(reason.split(" (")[0].split(":")[0])   # one throttle per kind of reason
+                if n is not None:
+                    rospy.logwarn(counted(f"calibrate_camera_lidar: pair skipped: {reason}", n))
                 return
             rospy.loginfo_throttle(2.0, f"calibrate_camera_lidar: {len(self.accumulator.offsets)}/"
                                    f"{self.params.frames} frames")

@@ -21,7 +21,8 @@ from visualization_msgs.msg import Marker, MarkerArray
 from human_tracker.core.leg_classifier import LegClassifier, LegModelError, default_model_path
 from human_tracker.core.leg_detector import LegDetectionResult, LegDetector, Scan
 from human_tracker.core.leg_params import LegDetectorParams
-from human_tracker.core.params import ParameterError, from_mapping
+from human_tracker.core.params import ParameterError, from_mapping, topic_name_problem
+from human_tracker.core.throttle import KindThrottle, counted
 from human_tracker.core.types import SOURCE_LIDAR
 from human_tracker.msg import Detection as DetectionMsg
 from human_tracker.msg import Detections
@@ -91,20 +92,27 @@ class LegDetectorNode:
 
     def __init__(self, detector: LegDetector) -> None:
         self.detector = detector
+        self._throttle = KindThrottle(LOG_THROTTLE_S)
         self.pub = rospy.Publisher("legs", Detections, queue_size=5)
         self.marker_pub = rospy.Publisher("~markers", MarkerArray, queue_size=2)
         self.sub = rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=1, buff_size=2 ** 20)
 
+    def _warn(self, kind: str, message: str) -> None:
+        """Throttled warning, one throttle per problem ``kind``, counting what it hid."""
+        n = self._throttle(kind)
+        if n is not None:
+            rospy.logwarn(counted(message, n))
+
     def on_scan(self, msg: LaserScan) -> None:
         result = self.detector.detect(scan_from_msg(msg))
         if result.problem is not None:
-            rospy.logwarn_throttle(LOG_THROTTLE_S, f"leg_detector: bad scan on {self.sub.name} "
+            self._warn("bad_scan", f"leg_detector: bad scan on {self.sub.name} "
                                    f"(frame '{msg.header.frame_id}'): {result.problem}; "
                                    "publishing no detections")
         elif result.n_valid_beams == 0:
-            rospy.logwarn_throttle(LOG_THROTTLE_S, f"leg_detector: scan on {self.sub.name} has no valid "
-                                   f"beam among {len(msg.ranges)} (NaN/inf/out of [range_min, "
-                                   "range_max]); publishing no detections")
+            self._warn("no_valid_beam", f"leg_detector: scan on {self.sub.name} has no valid "
+                                        f"beam among {len(msg.ranges)} (NaN/inf/out of [range_min, "
+                                        "range_max]); publishing no detections")
         self.pub.publish(detections_msg(msg.header, result))
         if self.marker_pub.get_num_connections() > 0:
             self.marker_pub.publish(markers_msg(msg.header, result))
@@ -115,6 +123,10 @@ def main() -> None:
     rospy.init_node("leg_detector")
     namespace = rospy.get_name()
     try:
+        for key in ("scan", "legs"):
+            problem = topic_name_problem(key, rospy.resolve_name(key), rospy.get_namespace())
+            if problem:
+                raise ParameterError(problem)
         params = from_mapping(LegDetectorParams, rospy.get_param("~", {}), context=namespace)
         model = resolve_model_path(params.model_path)
         classifier = LegClassifier(model, threads=params.inference_threads)
