@@ -81,9 +81,26 @@ static_speed_exit: 0.3
 # predict backwards). Output lags by this much. s, >= 0 (0: apply at once), < clock_jump_back.
 # Default 0.15.
 reorder_window: 0.15
-# clock_jump_back: a batch older than the newest stamp by more than this is a clock jump (bag loop,
-# simulator restart): all tracks are dropped and tracking restarts. s, > 0. Default 1.0.
+# clock_jump_back: a batch older than the tracker's time (the newest stamp accepted) by more than
+# this is off the time line: a bag loop, a simulator restart, or one badly stamped batch; it is not
+# used (warned with its own stamp and topic). s, > 0. Default 1.0.
 clock_jump_back: 1.0
+# max_future_jump: a batch newer than the tracker's time by more than this is off the time line too.
+# s, > reorder_window. Default 2.0.
+max_future_jump: 2.0
+# clock_jump_confirm: the tracker resets onto a new time line (all tracks dropped, ids keep counting
+# up) only when this many consecutive off-time-line batches agree on it; they are then applied. ROS
+# time itself jumping back (/clock) resets at once. 1 = reset on a single batch. integer >= 1.
+# Default 3.
+clock_jump_confirm: 3
+
+# --- plausibility ----------------------------------------------------------------------------------
+# max_detection_range: detections farther than this from their sensor are dropped (counted,
+# throttled warning). m, > 0. Default 30.0.
+max_detection_range: 30.0
+# max_speed: a published person's speed is limited to this (velocity scaled down, counted,
+# throttled warning). m/s, > 0. Default 5.0.
+max_speed: 5.0
 
 # --- implementation --------------------------------------------------------------------------------
 # kalman_backend: "numpy" (predict/update vectorised over all tracks, the result stored in each

@@ -235,7 +235,10 @@ def test_reorder_buffer_applies_late_camera_frame_in_stamp_order():
 
 
 def test_big_clock_jump_back_resets_the_tracker():
-    tr = Tracker(TrackerParams(confirm_hits=1, clock_jump_back=1.0, reorder_window=0.1))
+    # clock_jump_confirm=1: a single batch is enough evidence (the behaviour before issue 12; the
+    # default needs several agreeing batches, see test_tracker_time.py).
+    tr = Tracker(TrackerParams(confirm_hits=1, clock_jump_back=1.0, reorder_window=0.1,
+                               clock_jump_confirm=1))
     for k in range(5):
         tr.submit(lidar(100.0 + 0.1 * k, (2.0, 0.0)))
     old_ids = {t.track_id for t in tr.tracks}

@@ -10,8 +10,12 @@ measurement noise. Time never runs backwards inside the filter:
   scan (MoveNet latency) is still used;
 * a batch older than the last applied stamp all the same is rejected (``out_of_order``, counted in
   :attr:`Tracker.stats`), never used to predict backwards;
-* a batch more than ``clock_jump_back`` older than the newest time is a clock jump (bag loop, sim
-  restart): all tracks and queued batches are dropped and tracking restarts (``clock_jump_reset``).
+* a batch more than ``clock_jump_back`` older or ``max_future_jump`` newer than the tracker's time
+  (the newest stamp accepted) is *off the time line*: not used (``off_time_line``) but held as
+  evidence. Only ``clock_jump_confirm`` consecutive off-time-line batches agreeing with each other
+  (a bag loop, a sim restart) reset the tracker: all tracks and queued batches are dropped and the
+  held batches are applied (``clock_jump_reset``). One badly stamped batch (+-100 s, stamp 0)
+  therefore changes nothing, and its stamp never becomes the tracker's time.
 
 A camera batch comes with the :class:`CameraView` of the camera at its stamp; tracks that the LiDAR
 alone has seen, standing inside that view, count a camera miss when the camera does not report
@@ -20,6 +24,7 @@ them, and are rejected as false positives after ``camera_miss_limit`` of them in
 """
 from __future__ import annotations
 
+import dataclasses
 import heapq
 import itertools
 import math
@@ -43,6 +48,7 @@ _INITIAL_CAPACITY = 32
 #: :attr:`UpdateResult.status` values.
 APPLIED = "applied"
 REJECTED_OUT_OF_ORDER = "out_of_order"
+REJECTED_OFF_TIME_LINE = "off_time_line"
 REJECTED_INVALID_STAMP = "invalid_stamp"
 REJECTED_UNKNOWN_SOURCE = "unknown_source"
 RESET_CLOCK_JUMP = "clock_jump_reset"
@@ -111,7 +117,8 @@ class UpdateResult:
         Batch source.
     status : str
         ``applied``, ``clock_jump_reset`` (applied after a reset), ``out_of_order``,
-        ``invalid_stamp`` or ``unknown_source`` (the last three: not used at all).
+        ``invalid_stamp``, ``unknown_source`` (these three: not used at all) or ``off_time_line``
+        (not used now; held as evidence of a clock jump and applied if the jump is confirmed).
     matched : int
         Detections that updated a track.
     created : tuple of int
@@ -122,6 +129,11 @@ class UpdateResult:
         Ids of the tracks this (camera) batch rejected as LiDAR false positives.
     ignored_detections : int
         Detections with non-finite values, skipped.
+    tracker_time : float or None
+        ``off_time_line``: the tracker's time the batch was compared with, s.
+    evidence : int
+        ``off_time_line``: consecutive agreeing off-time-line batches so far (this one included);
+        ``clock_jump_reset``: the number that confirmed the jump.
     """
 
     stamp: float
@@ -132,6 +144,8 @@ class UpdateResult:
     deleted: Tuple[Tuple[int, str], ...] = ()
     rejected: Tuple[int, ...] = ()
     ignored_detections: int = 0
+    tracker_time: Optional[float] = None
+    evidence: int = 0
 
     @property
     def applied(self) -> bool:
@@ -166,6 +180,7 @@ class Tracker:
         self._seq = itertools.count()
         self._newest: Optional[float] = None         # newest stamp submitted, s
         self._spare_filters: list = []               # KalmanFilters of deleted tracks, for reuse
+        self._jump: list = []                        # off-time-line (batch, view), consecutive
 
     # --- public API --------------------------------------------------------------------------
     def submit(self, batch: DetectionBatch, camera_view: Optional[CameraView] = None
@@ -189,16 +204,46 @@ class Tracker:
         stamp = float(batch.stamp)
         if not math.isfinite(stamp):
             return [self._reject(batch, REJECTED_INVALID_STAMP)]
-        if self._newest is not None and stamp < self._newest - self.params.clock_jump_back:
-            # Queued batches belong to the old time line: drop them with the tracks.
-            self.reset("clock_jump")
-            self._newest = stamp
-            return [self._apply(batch, camera_view, RESET_CLOCK_JUMP)]
+        if self._newest is not None and not self._on_time_line(stamp, self._newest):
+            return self._off_time_line(batch, camera_view)
+        self._jump = []                  # the time line lives on: the jump evidence so far is void
         self._newest = stamp if self._newest is None else max(self._newest, stamp)
         if self.params.reorder_window <= 0.0:
             return [self.update(batch, camera_view)]
         heapq.heappush(self._queue, (stamp, next(self._seq), batch, camera_view))
         return self.flush(self._newest - self.params.reorder_window)
+
+    def _on_time_line(self, stamp: float, reference: float) -> bool:
+        """``stamp`` is within ``clock_jump_back`` behind / ``max_future_jump`` ahead of ``reference``."""
+        return (reference - self.params.clock_jump_back <= stamp
+                <= reference + self.params.max_future_jump)
+
+    def _off_time_line(self, batch: DetectionBatch, view: Optional[CameraView]
+                       ) -> List[UpdateResult]:
+        """Hold an off-time-line batch; reset onto its time line once enough batches agree."""
+        stamp = float(batch.stamp)
+        if self._jump and not self._on_time_line(stamp, max(float(b.stamp) for b, _ in self._jump)):
+            self._jump = []              # disagrees with the evidence so far: start over from it
+        self._jump.append((batch, view))
+        self.stats[f"rejected_{REJECTED_OFF_TIME_LINE}"] += 1
+        evidence = len(self._jump)
+        if evidence < self.params.clock_jump_confirm:
+            return [UpdateResult(stamp=stamp, source=int(batch.source), status=REJECTED_OFF_TIME_LINE,
+                                 tracker_time=self._newest, evidence=evidence)]
+        held = sorted(self._jump, key=lambda bv: float(bv[0].stamp))
+        # Queued batches belong to the old time line: drop them with the tracks.
+        self.reset("clock_jump")
+        self._newest = float(held[-1][0].stamp)
+        results = []
+        for k, (b, v) in enumerate(held):
+            if b.source not in self._R:
+                results.append(self._reject(b, REJECTED_UNKNOWN_SOURCE))
+            elif k and self.time is not None and float(b.stamp) < self.time:
+                results.append(self._reject(b, REJECTED_OUT_OF_ORDER))
+            else:
+                r = self._apply(b, v, RESET_CLOCK_JUMP if not k else APPLIED)
+                results.append(dataclasses.replace(r, evidence=evidence) if not k else r)
+        return results
 
     def flush(self, until: Optional[float] = None) -> List[UpdateResult]:
         """Apply queued batches with stamp <= ``until`` (s; None: all) in stamp order."""
@@ -238,13 +283,27 @@ class Tracker:
         if self.time is None or not tracks:
             return []
         if stamp is None or stamp <= self.time:
-            return [t.snapshot(self.time) for t in tracks]
+            return self._limit_speed([t.snapshot(self.time) for t in tracks])
         dt = stamp - self.time
         X, P = predict_many(self._X[rows], self._P[rows], transition_matrix(dt),
                             process_noise(dt, self.params.sigma_a))
-        return [t.snapshot(stamp, X[i], P[i]) for i, t in enumerate(tracks)
-                if stamp - t.last_hit <= self.params.max_age
-                and position_std(P[i]) <= self.params.max_position_std]
+        return self._limit_speed([t.snapshot(stamp, X[i], P[i]) for i, t in enumerate(tracks)
+                                  if stamp - t.last_hit <= self.params.max_age
+                                  and position_std(P[i]) <= self.params.max_position_std])
+
+    def _limit_speed(self, states: List[TrackState]) -> List[TrackState]:
+        """Scale velocities above ``max_speed`` down to it (counted as ``clamped_speed``)."""
+        limit = self.params.max_speed
+        out = []
+        for s in states:
+            speed = math.hypot(float(s.state[2]), float(s.state[3]))
+            if speed > limit:
+                state = s.state.copy()
+                state[2:] *= limit / speed
+                s = dataclasses.replace(s, state=state)
+                self.stats["clamped_speed"] += 1
+            out.append(s)
+        return out
 
     def all_tracks(self) -> List[TrackState]:
         """Every live track (tentative ones included) at :attr:`time`."""
@@ -255,6 +314,7 @@ class Tracker:
         self.stats[f"reset_{reason}"] += 1
         self.tracks = []           # storage rows are simply reused
         self._queue = []
+        self._jump = []
         self.time = None
         self._newest = None
 
@@ -452,3 +512,20 @@ def _is_covariance(C: np.ndarray) -> bool:
     """Finite, symmetric, positive definite 2x2."""
     return bool(np.all(np.isfinite(C)) and abs(C[0, 1] - C[1, 0]) <= 1e-9 * (1.0 + abs(C[0, 1]))
                 and C[0, 0] > 0.0 and C[0, 0] * C[1, 1] - C[0, 1] * C[1, 0] > 0.0)
+
+
+def drop_implausible(batch: DetectionBatch, max_range: float) -> Tuple[DetectionBatch, int]:
+    """Batch without the detections farther than ``max_range`` (m) from its frame's origin.
+
+    Call it on a batch still in its sensor's frame (the origin is the sensor). Non-finite positions
+    are left for the tracker (it skips and counts them). Returns (batch, number dropped).
+    """
+    if not batch.detections:
+        return batch, 0
+    xyz = np.array([d.position for d in batch.detections], dtype=float)
+    with np.errstate(invalid="ignore", over="ignore"):
+        far = np.linalg.norm(np.where(np.isfinite(xyz), xyz, 0.0) / max_range, axis=1) > 1.0
+    if not far.any():
+        return batch, 0
+    kept = [d for d, f in zip(batch.detections, far.tolist()) if not f]
+    return dataclasses.replace(batch, detections=kept), int(far.sum())

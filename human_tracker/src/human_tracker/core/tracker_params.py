@@ -63,8 +63,22 @@ class TrackerParams:
         Batches are held this long (in stamp time, behind the newest stamp seen) and applied in
         stamp order, so a late camera frame still counts; 0 applies at once, s.
     clock_jump_back : float
-        A batch older than the tracker's time by more than this is a clock jump (bag loop, sim
-        restart): the tracker resets. Smaller lags are rejected as out of order, s.
+        A batch older than the tracker's time (the newest stamp accepted) by more than this is off
+        the time line (bag loop, sim restart, or one badly stamped batch). Smaller lags are rejected
+        as out of order, s.
+    max_future_jump : float
+        A batch newer than the tracker's time by more than this is off the time line too, s.
+    clock_jump_confirm : int
+        Off-time-line batches are not used; the tracker resets onto a new time line only when this
+        many consecutive batches agree on it (each within ``clock_jump_back`` behind /
+        ``max_future_jump`` ahead of the newest of them); they are then applied. 1 resets on a single
+        batch (the behaviour before issue 12).
+    max_detection_range : float
+        Detections farther than this from their sensor (the origin of their batch's frame) are
+        implausible: dropped and counted, m.
+    max_speed : float
+        A published track's speed is limited to this (the velocity is scaled down, the position kept),
+        counted, m/s.
     kalman_backend : str
         ``"numpy"`` (vectorised over tracks, results stored in each track's filterpy
         KalmanFilter) or ``"filterpy"`` (``KalmanFilter.predict``/``update`` per track).
@@ -90,13 +104,18 @@ class TrackerParams:
     static_speed_exit: float = 0.3
     reorder_window: float = 0.15
     clock_jump_back: float = 1.0
+    max_future_jump: float = 2.0
+    clock_jump_confirm: int = 3
+    max_detection_range: float = 30.0
+    max_speed: float = 5.0
     kalman_backend: str = "numpy"
 
     def validate(self) -> None:
         """Raise :class:`ParameterError` naming the first key that is out of range."""
         for name in ("sigma_a", "r_lidar_std", "r_camera_std", "initial_velocity_std", "max_age",
                      "tentative_max_age", "max_position_std", "camera_hfov_deg", "camera_max_range",
-                     "static_speed_exit", "clock_jump_back"):
+                     "static_speed_exit", "clock_jump_back", "max_future_jump", "max_detection_range",
+                     "max_speed"):
             value = getattr(self, name)
             require(isinstance(value, (int, float)) and value > 0 and value < float("inf"),
                     name, f"must be a finite number > 0, got {value!r}")
@@ -109,11 +128,15 @@ class TrackerParams:
                 f"must be in (0, 1), got {self.gate_probability!r}")
         require(0.0 < self.confidence_smoothing <= 1.0, "confidence_smoothing",
                 f"must be in (0, 1], got {self.confidence_smoothing!r}")
-        for name in ("confirm_hits", "camera_miss_limit"):
+        for name in ("confirm_hits", "camera_miss_limit", "clock_jump_confirm"):
             value = getattr(self, name)
             require(isinstance(value, int) and not isinstance(value, bool), name,
                     f"must be an integer, got {value!r}")
         require(self.confirm_hits >= 1, "confirm_hits", f"must be >= 1, got {self.confirm_hits}")
+        require(self.clock_jump_confirm >= 1, "clock_jump_confirm",
+                f"must be >= 1, got {self.clock_jump_confirm}")
+        require(self.reorder_window < self.max_future_jump, "max_future_jump",
+                f"must be > reorder_window ({self.reorder_window}), got {self.max_future_jump}")
         require(self.camera_miss_limit >= 0, "camera_miss_limit",
                 f"must be >= 0, got {self.camera_miss_limit}")
         require(self.camera_hfov_deg < 180.0, "camera_hfov_deg",

@@ -1,15 +1,23 @@
 """ROS glue of the fusion tracker: ``legs`` + ``camera_people`` -> ``people`` and ``~markers``.
 
-Loads the parameters (refusing unknown keys), transforms each Detections batch into
-``fixed_frame`` with TF at the batch's stamp, hands it to the ROS-free
+Loads the parameters (refusing unknown keys and topics that resolve to nothing), transforms each
+Detections batch into ``fixed_frame`` with TF at the batch's stamp, hands it to the ROS-free
 :class:`~human_tracker.core.tracker.Tracker` and publishes the confirmed tracks. Missing or stale TF
 drops the batch with a throttled warning; the node keeps running.
+
+Bad input (each kind of problem has its own throttle; every warning names the topic and counts what
+the throttle hid): a batch stamped 0 (unset header) is dropped; detections farther than
+``max_detection_range`` from their sensor are dropped; a batch off the tracker's time line is not
+used (logged with its own stamp); a camera frame whose ``coverage`` is ``COVERAGE_PARTIAL`` (no
+usable depth) updates tracks but counts no camera misses. ``people`` is never stamped 0 nor outside
+the tracker's time line.
 """
 from __future__ import annotations
 
 import dataclasses
 import math
 import threading
+import time
 from typing import Any, List, Optional
 
 import numpy as np
@@ -20,9 +28,11 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from human_tracker.core.bag_replay import detections_from_msg
-from human_tracker.core.params import ParameterError, from_mapping
+from human_tracker.core.params import ParameterError, from_mapping, topic_name_problem
+from human_tracker.core.throttle import KindThrottle, counted
 from human_tracker.core.track import TrackState
-from human_tracker.core.tracker import CameraView, Tracker
+from human_tracker.core.tracker import (REJECTED_OFF_TIME_LINE, RESET_CLOCK_JUMP, CameraView, Tracker,
+                                        drop_implausible)
 from human_tracker.core.tracker_params import FusionNodeParams, TrackerParams
 from human_tracker.core.transform_buffer import RigidTransform, transform_batch
 from human_tracker.core.types import SOURCE_CAMERA, SOURCE_LIDAR
@@ -123,8 +133,12 @@ class FusionNode:
         self._lock = threading.Lock()
         self._last_published: Optional[float] = None
         self._last_publish_time = 0.0
+        self._last_applied_wall = -math.inf              # time.monotonic() of the last applied batch
         self.tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(10.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self._throttle = KindThrottle(WARN_PERIOD)
+        self.topics = {SOURCE_LIDAR: rospy.resolve_name("legs"),
+                       SOURCE_CAMERA: rospy.resolve_name("camera_people")}
         self.pub_people = rospy.Publisher("people", People, queue_size=10)
         self.pub_markers = rospy.Publisher("~markers", MarkerArray, queue_size=2)
         self.subs = [rospy.Subscriber("legs", Detections, self._on_batch, SOURCE_LIDAR, queue_size=10),
@@ -137,22 +151,39 @@ class FusionNode:
                       self.params.reorder_window)
 
     # --- callbacks -----------------------------------------------------------------------------
+    def _warn(self, kind: Any, message: str, count: int = 1) -> None:
+        """Throttled warning, one throttle per ``kind``, counting what it hid."""
+        n = self._throttle(kind, count)
+        if n is not None:
+            rospy.logwarn(counted(message, n))
+
     def _on_batch(self, msg: Detections, source: int) -> None:
-        sensor = "legs" if source == SOURCE_LIDAR else "camera_people"
+        topic = self.topics[source]
         batch = detections_from_msg(msg, source)
         if not batch.frame_id:
-            rospy.logwarn_throttle(WARN_PERIOD, "%s batch has an empty frame_id: dropped", sensor)
+            self._warn(("empty_frame", source), f"{topic} batch has an empty frame_id: dropped")
             return
+        if msg.header.stamp.is_zero():
+            self._warn(("zero_stamp", source), f"{topic} batch stamped 0 (header.stamp unset): dropped")
+            return
+        batch, far = drop_implausible(batch, self.params.max_detection_range)
+        if far:
+            self._warn(("implausible_range", source),
+                       f"{topic} batch at {batch.stamp:.3f}: {far} detection(s) farther than "
+                       f"max_detection_range {self.params.max_detection_range} m from the sensor "
+                       "dropped", far)
         try:
             tf_msg = self.tf_buffer.lookup_transform(self.frame, batch.frame_id, msg.header.stamp,
                                                      rospy.Duration(self.node_params.tf_timeout))
         except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
                 tf2_ros.ExtrapolationException, tf2_ros.TransformException) as exc:
-            rospy.logwarn_throttle(WARN_PERIOD, "%s batch at %.3f dropped: no TF %s -> %s (%s)",
-                                   sensor, batch.stamp, batch.frame_id, self.frame, exc)
+            self._warn(("no_tf", source), f"{topic} batch at {batch.stamp:.3f} dropped: no TF "
+                                          f"{batch.frame_id} -> {self.frame} ({exc})")
             return
         transform = rigid_transform_from_msg(tf_msg)
         fixed = transform_batch(batch, transform, self.frame)
+        # D1: a frame that could not have seen every person (batch.complete False, from the message's
+        # coverage) is no evidence that nobody is there: the tracker counts no misses for it.
         view = (CameraView.from_optical_frame(transform.rotation, transform.translation, self.params)
                 if source == SOURCE_CAMERA else None)
         with self._lock:
@@ -171,21 +202,42 @@ class FusionNode:
             self._after_update(results)
             period = 1.0 / self.node_params.min_publish_rate_hz
             if not results and rospy.get_time() - self._last_publish_time >= 0.9 * period:
-                self._publish(max(now - self.params.reorder_window, self.tracker.time or 0.0))
+                stamp = max(now - self.params.reorder_window, self.tracker.time or 0.0)
+                if (self.tracker.time is not None
+                        and stamp > self.tracker.time + self.params.max_future_jump
+                        and time.monotonic() - self._last_applied_wall < self.params.max_future_jump):
+                    # Batches still arrive, on a time line far from ROS time's (a bag played without
+                    # /clock, a clock jump being confirmed): stay on the tracker's. (Sensors silent
+                    # for longer: ROS time, an empty list once the tracks are older than max_age.)
+                    stamp = self.tracker.time
+                self._publish(stamp)
 
     # --- helpers (called with the lock held) ---------------------------------------------------
     def _after_update(self, results: list) -> None:
+        p = self.params
         for r in results:
-            if not r.applied:
-                rospy.logwarn_throttle(WARN_PERIOD, "batch at %.3f (source %d) rejected: %s "
-                                       "(totals: %s)", r.stamp, r.source, r.status,
-                                       dict(self.tracker.stats))
-            elif r.status != "applied":
-                rospy.logwarn("tracker reset: %s at %.3f", r.status, r.stamp)
+            topic = self.topics.get(r.source, f"source {r.source}")
+            if r.status == REJECTED_OFF_TIME_LINE:
+                ahead = r.stamp - r.tracker_time
+                where = (f"{ahead:.3f} s ahead of (max_future_jump {p.max_future_jump} s)" if ahead > 0
+                         else f"{-ahead:.3f} s behind (clock_jump_back {p.clock_jump_back} s)")
+                self._warn((r.status, r.source, ahead > 0),
+                           f"{topic} batch stamped {r.stamp:.3f} not used: {where} the tracker's time "
+                           f"{r.tracker_time:.3f}; {r.evidence} of {p.clock_jump_confirm} consecutive "
+                           "agreeing batches needed to accept a clock jump")
+            elif not r.applied:
+                self._warn((r.status, r.source), f"{topic} batch stamped {r.stamp:.3f} rejected: "
+                                                 f"{r.status} (totals: {dict(self.tracker.stats)})")
+            elif r.status == RESET_CLOCK_JUMP:
+                rospy.logwarn("tracker reset: clock jump to %.3f (%s) confirmed by %d consecutive "
+                              "batches; tracking restarts", r.stamp, topic, r.evidence)
+                self._last_published = None
             if r.ignored_detections:
-                rospy.logwarn_throttle(WARN_PERIOD, "%d non-finite detection(s) ignored",
-                                       r.ignored_detections)
+                self._warn(("non_finite", r.source), f"{topic} batch stamped {r.stamp:.3f}: "
+                                                     f"{r.ignored_detections} non-finite detection(s) "
+                                                     "ignored", r.ignored_detections)
         if any(r.applied for r in results):
+            self._last_applied_wall = time.monotonic()
             self._publish(self.tracker.time)
 
     def _publish(self, stamp: float) -> None:
@@ -194,8 +246,16 @@ class FusionNode:
                 self._last_published = None                    # clock jumped back: start over
             else:
                 stamp = self._last_published                   # keep output stamps monotonic
+        if stamp is None or not stamp > 0.0:
+            return                                             # never stamp People at 0 / unset
+        clamped = self.tracker.stats["clamped_speed"]
         tracks = self.tracker.confirmed(stamp)
-        ros_stamp = rospy.Time.from_sec(max(stamp, 0.0))
+        clamped = self.tracker.stats["clamped_speed"] - clamped
+        if clamped:
+            self._warn("implausible_speed", f"{clamped} person(s) faster than max_speed "
+                                            f"{self.params.max_speed} m/s: speed limited to it",
+                       clamped)
+        ros_stamp = rospy.Time.from_sec(stamp)
         self.pub_people.publish(people_msg(tracks, ros_stamp, self.frame))
         if self.pub_markers.get_num_connections():
             self.pub_markers.publish(marker_array(tracks, ros_stamp, self.frame))
@@ -207,6 +267,10 @@ def main() -> None:
     """Entry point of ``nodes/fusion``."""
     rospy.init_node("fusion")
     try:
+        for key in ("legs", "camera_people", "people"):
+            problem = topic_name_problem(key, rospy.resolve_name(key), rospy.get_namespace())
+            if problem:
+                raise ParameterError(problem)
         FusionNode()
     except ParameterError as exc:
         rospy.logfatal("fusion: %s", exc)
