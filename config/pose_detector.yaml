@@ -30,6 +30,11 @@ max_depth_m: 8.0
 # Largest relative difference of the colour and depth aspect ratios for which depth coordinates are
 # rescaled; a larger mismatch refuses the frame. Unit: -. Range: >= 0. Default: 0.01.
 aspect_tolerance: 0.01
+# A depth image with a smaller share of valid pixels (finite, within [min_depth_m, max_depth_m]) is
+# depth-blind: its frame is published with coverage PARTIAL ("no information", not "nobody"), as is
+# a frame with a person seen in colour but without valid depth at the locating joint; the fusion
+# counts no camera misses for such frames. Unit: -. Range: [0, 1]. Default: 0.01.
+min_valid_depth_fraction: 0.01
 # Subpixel disparity accuracy s of the D435i depth RMS model Z^2 * s / (f * B).
 # Unit: px. Range: > 0. Default: 0.08.
 depth_subpixel: 0.08

@@ -291,3 +291,23 @@ def test_scans_go_through_the_leg_detector_core_and_people_are_tracked(scan_bag)
     assert result.dropped["tf"] == 0
     assert fused.recall > 0.8 and fused.precision > 0.8, fused
     assert fused.id_switches == 0
+
+
+def test_detections_coverage_partial_makes_the_batch_incomplete_and_old_messages_are_full():
+    # issue 12 D1: Detections.coverage (COVERAGE_PARTIAL = 1) -> DetectionBatch.complete False;
+    # a message recorded before the field existed (no attribute) counts as full coverage.
+    from human_tracker.core.bag_replay import detections_from_msg
+
+    classes = msg_class("human_tracker/Detections")
+    Detections = classes["human_tracker/Detections"]
+    assert Detections.COVERAGE_FULL == 0 and Detections.COVERAGE_PARTIAL == 1
+    msg = Detections()
+    msg.header.frame_id = "camera_color_optical_frame"
+    assert detections_from_msg(msg, SOURCE_CAMERA).complete
+    msg.coverage = Detections.COVERAGE_PARTIAL
+    assert not detections_from_msg(msg, SOURCE_CAMERA).complete
+
+    class OldDetections:                       # the message as recorded before issue 12
+        header, detections = msg.header, []
+
+    assert detections_from_msg(OldDetections(), SOURCE_CAMERA).complete

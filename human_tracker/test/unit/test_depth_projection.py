@@ -159,3 +159,47 @@ def test_singlepose_with_low_hip_scores_uses_knees_and_their_depth(tmp_path):
     frame = localise_poses(est.estimate(colour).poses, depth, (480, 640), K, PARAMS)
     assert frame.results[0].joint.name == "knee"
     assert frame.results[0].depth_m == pytest.approx(2.5)
+
+
+# --- D1 (issue 12): a frame without usable depth is "no information", not "nobody" ---------------
+@pytest.mark.parametrize("depth", [np.zeros((480, 640), np.uint16), np.full((480, 640), np.nan, np.float32),
+                                   np.full((480, 640), -np.inf, np.float32),
+                                   np.full((480, 640), 50.0, np.float32)])   # all beyond max_depth_m
+@pytest.mark.parametrize("poses", [[], [pose_with_hips_at(400, 300)]])
+def test_blind_depth_image_makes_the_frame_incomplete(depth, poses):
+    frame = localise_poses(poses, depth, (480, 640), K, PARAMS)
+    assert frame.error == "" and frame.detections == []
+    assert frame.depth_blind and not frame.complete
+    assert "min_valid_depth_fraction" in frame.incomplete_reason()
+
+
+def test_person_seen_without_depth_makes_the_frame_incomplete_but_others_still_count():
+    depth = np.full((480, 640), 3000, np.uint16)
+    depth[280:321, 380:421] = 0                      # no depth at the first person's hips
+    frame = localise_poses([pose_with_hips_at(400, 300), pose_with_hips_at(100, 100)], depth, (480, 640), K,
+                           PARAMS)
+    assert len(frame.detections) == 1 and frame.unlocated == 1
+    assert not frame.depth_blind and not frame.complete
+    assert "without valid depth" in frame.incomplete_reason()
+
+
+def test_frame_with_depth_and_everybody_located_or_nobody_seen_is_complete():
+    depth = np.full((480, 640), 3000, np.uint16)
+    for poses in ([], [pose_with_hips_at(400, 300)]):
+        frame = localise_poses(poses, depth, (480, 640), K, PARAMS)
+        assert frame.complete and frame.incomplete_reason() == "" and frame.valid_depth_fraction == 1.0
+    # a pose without a leg joint is not "seen without depth": the camera had depth there
+    pose = pose_with_hips_at(400, 300, hip_score=0.1)
+    scores = pose.scores.copy()
+    scores[13:17] = 0.1
+    assert localise_poses([Pose(pose.keypoints, scores, 0.8, pose.box)], depth, (480, 640), K, PARAMS).complete
+
+
+def test_sparse_but_usable_depth_is_not_blind_and_threshold_is_a_parameter():
+    depth = np.zeros((480, 640), np.uint16)
+    depth[:, :64] = 2000                             # 10 % valid
+    assert localise_poses([], depth, (480, 640), K, PARAMS).complete
+    strict = PoseDetectorParams(min_valid_depth_fraction=0.5)
+    assert not localise_poses([], depth, (480, 640), K, strict).complete
+    with pytest.raises(ValueError, match="min_valid_depth_fraction"):
+        PoseDetectorParams(min_valid_depth_fraction=1.5).validate()

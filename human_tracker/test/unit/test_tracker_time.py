@@ -1,6 +1,6 @@
 """Tracker time line (issue 12, D2): one badly stamped batch never resets the tracker nor becomes its
-time; a reset needs consecutive agreeing batches (a bag loop, a simulator restart). Also the
-plausibility limits (item 6)."""
+time; a reset needs consecutive agreeing batches (a bag loop, a simulator restart). Also D1's
+incomplete frames and the plausibility limits."""
 import math
 
 import numpy as np
@@ -14,8 +14,8 @@ from human_tracker.core.types import SOURCE_CAMERA, SOURCE_LIDAR, Detection, Det
 VIEW = CameraView(origin=(0.0, 0.0), yaw=0.0, half_fov=math.radians(30.0), min_range=0.5, max_range=5.0)
 
 
-def batch(stamp, source, *positions):
-    return DetectionBatch(stamp=stamp, frame_id="odom", source=source, detections=[
+def batch(stamp, source, *positions, complete=True):
+    return DetectionBatch(stamp=stamp, frame_id="odom", source=source, complete=complete, detections=[
         Detection(position=[p[0], p[1], 0.0], covariance=np.eye(2) * 0.01, confidence=0.9, source=source)
         for p in positions])
 
@@ -117,11 +117,33 @@ def test_clock_jump_confirm_one_resets_on_a_single_batch():
     assert tr.submit(batch(5.0, SOURCE_LIDAR, (1.0, 1.0)))[0].status == RESET_CLOCK_JUMP
 
 
+def test_incomplete_camera_frames_count_no_misses_but_their_detections_update():
+    p = TrackerParams(camera_miss_limit=3, reorder_window=0.0)
+    tr = Tracker(p)
+    for k in range(3):
+        tr.submit(batch(0.1 * k, SOURCE_LIDAR, (2.0, 0.0)))
+    for k in range(10):                                   # a blind camera: empty, incomplete frames
+        tr.submit(batch(0.3 + 0.1 * k, SOURCE_LIDAR, (2.0, 0.0)))
+        tr.submit(batch(0.35 + 0.1 * k, SOURCE_CAMERA, complete=False), VIEW)
+    assert len(tr.confirmed()) == 1 and tr.stats["rejected_camera_false_positive"] == 0
+    assert tr.stats["incomplete_batches"] == 10
+    # ... while complete empty frames reject the LiDAR-only track (the check still works)
+    for k in range(4):
+        tr.submit(batch(1.4 + 0.1 * k, SOURCE_LIDAR, (2.0, 0.0)))
+        tr.submit(batch(1.45 + 0.1 * k, SOURCE_CAMERA), VIEW)
+    assert tr.confirmed() == [] and tr.stats["rejected_camera_false_positive"] == 1
+    # an incomplete frame's detection still updates (and vouches for) a track
+    tr2 = Tracker(p)
+    tr2.submit(batch(0.0, SOURCE_LIDAR, (2.0, 0.0)))
+    r = tr2.submit(batch(0.05, SOURCE_CAMERA, (2.0, 0.0), complete=False), VIEW)[0]
+    assert r.matched == 1 and tr2.confirmed()[0].sources == SOURCE_LIDAR | SOURCE_CAMERA
+
+
 def test_detections_beyond_max_range_are_dropped_and_counted():
     b = batch(1.0, SOURCE_LIDAR, (1e200, 0.0), (3.0, 4.0), (29.0, 8.0), (np.nan, 1.0))
     kept, dropped = drop_implausible(b, 30.0)
     assert dropped == 2 and len(kept.detections) == 2     # NaN is left for the tracker to count
-    assert kept.detections[0].position[0] == 3.0
+    assert kept.detections[0].position[0] == 3.0 and kept.complete == b.complete
     same, none = drop_implausible(batch(1.0, SOURCE_LIDAR, (1.0, 0.0)), 30.0)
     assert none == 0 and len(same.detections) == 1
 

@@ -112,9 +112,10 @@ def detections_from_msg(msg: Any, source: int, stamp: Optional[float] = None) ->
         detections.append(Detection(position=[d.position.x, d.position.y, d.position.z],
                                     covariance=np.asarray(d.covariance, dtype=float).reshape(2, 2),
                                     confidence=float(d.confidence), source=source))
+    # ``coverage`` (COVERAGE_PARTIAL = 1) is missing from messages recorded before it existed: full.
     return DetectionBatch(stamp=_stamp(msg.header) if stamp is None else float(stamp),
                           frame_id=msg.header.frame_id.lstrip("/"), source=source,
-                          detections=detections)
+                          detections=detections, complete=int(getattr(msg, "coverage", 0)) != 1)
 
 
 def ground_truth_from_msg(msg: Any) -> Tuple[Tuple[Any, ...], np.ndarray]:

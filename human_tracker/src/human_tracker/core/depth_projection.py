@@ -11,6 +11,9 @@
 * Covariance over the optical frame's (x, z) (lateral, depth), m^2: depth RMS of the D435i stereo
   model sigma_z = Z^2 * s / (f * B) (s subpixel accuracy, f focal length in pixels from K, B baseline),
   pixel jitter sigma_u on the lateral axis, propagated through x = (u - cx) * Z / fx.
+* A frame is *complete* only when it could have seen every person in view: the depth image is not
+  blind (at least ``min_valid_depth_fraction`` valid pixels) and every person seen in colour was
+  located. An incomplete frame means "no information", not "nobody" (issue 12, D1).
 """
 from __future__ import annotations
 
@@ -193,15 +196,66 @@ class Localisation:
 
 @dataclass(frozen=True)
 class FrameLocalisation:
-    """All outcomes of one frame; ``error`` is set when the whole frame was refused."""
+    """All outcomes of one frame; ``error`` is set when the whole frame was refused.
+
+    ``valid_depth_fraction`` is the share of depth pixels that are valid (finite, within
+    [min_depth_m, max_depth_m]; sampled on a grid) and ``min_valid_depth_fraction`` the threshold
+    below which the depth image counts as blind.
+    """
 
     results: List[Localisation]
     error: str = ""
+    valid_depth_fraction: float = 1.0
+    min_valid_depth_fraction: float = 0.0
 
     @property
     def detections(self) -> List[Detection]:
         """The detections of the located people."""
         return [r.detection for r in self.results if r.detection is not None]
+
+    @property
+    def unlocated(self) -> int:
+        """People seen in colour (a locating joint found) whose depth was unusable."""
+        return sum(1 for r in self.results if r.joint is not None and r.detection is None)
+
+    @property
+    def depth_blind(self) -> bool:
+        """The depth image has (almost) no valid pixel: nobody could have been located."""
+        return self.valid_depth_fraction < self.min_valid_depth_fraction
+
+    @property
+    def complete(self) -> bool:
+        """The frame could have seen every person in view: depth not blind, everybody located.
+
+        An incomplete frame is "no information", not "nobody": Detections ``coverage`` PARTIAL.
+        """
+        return not self.error and not self.depth_blind and self.unlocated == 0
+
+    def incomplete_reason(self) -> str:
+        """Why the frame is not complete ("" when it is)."""
+        if self.error:
+            return self.error
+        if self.depth_blind:
+            return (f"only {100 * self.valid_depth_fraction:.1f} % of the depth pixels are valid "
+                    f"(< min_valid_depth_fraction {self.min_valid_depth_fraction})")
+        if self.unlocated:
+            return f"{self.unlocated} person(s) seen without valid depth at the locating joint"
+        return ""
+
+
+#: Every n-th pixel in both directions is looked at for :func:`valid_depth_fraction`.
+DEPTH_SAMPLE_STRIDE = 4
+
+
+def valid_depth_fraction(depth_m: np.ndarray, min_depth_m: float, max_depth_m: float,
+                         stride: int = DEPTH_SAMPLE_STRIDE) -> float:
+    """Share (0..1) of valid depth pixels (finite, within [min, max] m) on a ``stride`` grid."""
+    sample = depth_m[::stride, ::stride]
+    if sample.size == 0:
+        return 0.0
+    with np.errstate(invalid="ignore"):
+        valid = np.isfinite(sample) & (sample >= min_depth_m) & (sample <= max_depth_m) & (sample > 0)
+    return float(np.count_nonzero(valid)) / float(sample.size)
 
 
 def localise_poses(poses: Sequence[Pose], depth: np.ndarray, colour_shape: Tuple[int, int],
@@ -237,6 +291,7 @@ def localise_poses(poses: Sequence[Pose], depth: np.ndarray, colour_shape: Tuple
     if k_scale is None:
         return FrameLocalisation([], f"camera_info size {intrinsics.width}x{intrinsics.height} does not "
                                      f"match the colour image {colour_shape[1]}x{colour_shape[0]}")
+    fraction = valid_depth_fraction(depth_m, params.min_depth_m, params.max_depth_m)
     results = []
     for pose in poses:
         joint = select_joint(pose, params.keypoint_threshold)
@@ -262,4 +317,5 @@ def localise_poses(poses: Sequence[Pose], depth: np.ndarray, colour_shape: Tuple
         confidence = float(np.clip(pose.score, 0.0, 1.0))
         detection = Detection(position, covariance, confidence, SOURCE_CAMERA)
         results.append(Localisation(pose, joint, detection, z))
-    return FrameLocalisation(results)
+    return FrameLocalisation(results, valid_depth_fraction=fraction,
+                             min_valid_depth_fraction=params.min_valid_depth_fraction)

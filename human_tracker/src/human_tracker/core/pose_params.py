@@ -27,6 +27,7 @@ class PoseDetectorParams:
     min_depth_m: float = 0.2          # depth values below are invalid, m
     max_depth_m: float = 8.0          # depth values above are invalid, m
     aspect_tolerance: float = 0.01    # relative difference of colour/depth aspect ratios still rescaled
+    min_valid_depth_fraction: float = 0.01  # fewer valid depth pixels: the frame is depth-blind, 0..1
     # --- covariance ---
     depth_subpixel: float = 0.08      # D435i subpixel disparity accuracy in the RMS model Z^2*s/(f*B)
     stereo_baseline_m: float = 0.05   # stereo baseline B of the depth camera, m
@@ -54,7 +55,8 @@ class PoseDetectorParams:
         require(isinstance(self.model_path, str), "model_path", "must be a string")
         require(isinstance(self.intra_op_threads, int) and self.intra_op_threads >= 0,
                 "intra_op_threads", f"must be an integer >= 0, got {self.intra_op_threads!r}")
-        for key in ("person_threshold", "keypoint_threshold", "duplicate_iou", "crop_merge_iou"):
+        for key in ("person_threshold", "keypoint_threshold", "duplicate_iou", "crop_merge_iou",
+                    "min_valid_depth_fraction"):
             value = getattr(self, key)
             require(math.isfinite(value) and 0.0 <= value <= 1.0, key, f"must be in [0, 1], got {value!r}")
         for key in ("depth_window_px", "depth_window_wide_px"):

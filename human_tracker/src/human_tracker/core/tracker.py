@@ -20,7 +20,8 @@ measurement noise. Time never runs backwards inside the filter:
 A camera batch comes with the :class:`CameraView` of the camera at its stamp; tracks that the LiDAR
 alone has seen, standing inside that view, count a camera miss when the camera does not report
 them, and are rejected as false positives after ``camera_miss_limit`` of them in a row (see
-:mod:`human_tracker.core.track`).
+:mod:`human_tracker.core.track`). A batch that is not ``complete`` (a camera frame without usable
+depth: it could not have seen the person) counts no misses at all, for either sensor.
 """
 from __future__ import annotations
 
@@ -362,6 +363,8 @@ class Tracker:
         matched = 0
         rejected: List[int] = []
         unmatched_dets = range(len(z))
+        if not batch.complete:
+            self.stats["incomplete_batches"] += 1
         if self.tracks:
             self._predict(stamp)
             # Expired tracks go before association: an old track must not absorb a new person.
@@ -393,7 +396,7 @@ class Tracker:
                     unmatched_dets = [d for d in range(len(z)) if d not in taken]
                 else:
                     unmatched_dets = []
-            if matched < n:
+            if matched < n and batch.complete:
                 hit = set(hit_rows)
                 rejected = self._record_misses([i for i in range(n) if i not in hit], X, source,
                                                view)

@@ -227,4 +227,5 @@ def transform_batch(batch: DetectionBatch, transform: RigidTransform, target_fra
                               covariance=(R @ C3 @ R.T)[:2, :2], confidence=d.confidence,
                               source=d.source))
     return DetectionBatch(stamp=batch.stamp, frame_id=target_frame, source=batch.source,
+                          complete=batch.complete,
                           detections=dets)

@@ -53,9 +53,15 @@ class DetectionBatch:
     source : int
         ``SOURCE_LIDAR`` or ``SOURCE_CAMERA``.
     detections : list of Detection
+    complete : bool
+        True (the default) when the sensor could have seen every person in its view, so a person
+        missing from ``detections`` is evidence that nobody is there. False for a frame that could
+        not have (a camera frame without usable depth at a person it saw, or at all): its detections
+        are used, but the tracker counts no misses for it (Detections.msg ``coverage``).
     """
 
     stamp: float
     frame_id: str
     source: int
     detections: List[Detection] = field(default_factory=list)
+    complete: bool = True

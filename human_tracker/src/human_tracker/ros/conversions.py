@@ -116,6 +116,7 @@ def detections_to_msg(batch: DetectionBatch, stamp: Any) -> Any:
     msg = Detections()
     msg.header.stamp = stamp
     msg.header.frame_id = batch.frame_id
+    msg.coverage = Detections.COVERAGE_FULL if batch.complete else Detections.COVERAGE_PARTIAL
     for det in batch.detections:
         out = DetectionMsg()
         out.position = Point(*(float(c) for c in det.position))

@@ -11,7 +11,11 @@ moved into the optical frame with tf2; without a transform it falls back to the 
 Publishes ``camera_people`` (human_tracker/Detections, SOURCE_CAMERA) in the colour image's optical
 frame: position = the deprojected joint (x right, y down, z forward, m); covariance = row-major 2x2
 over the optical frame's (x, z) (lateral, depth), m^2 -- not (x, y). An empty list means the camera
-saw nobody. Also ``~markers`` (visualization_msgs/MarkerArray) and, with ``publish_debug_image``,
+saw nobody only when ``coverage`` is COVERAGE_FULL; a frame without usable depth (the depth image
+blind: fewer than ``min_valid_depth_fraction`` valid pixels, or a person seen in colour without valid
+depth at the locating joint) is published with COVERAGE_PARTIAL ("no information") and a throttled
+warning naming the depth topic. A depth image of another size than the colour image (same aspect) is
+used rescaled, with a throttled warning. Also ``~markers`` (visualization_msgs/MarkerArray) and, with ``publish_debug_image``,
 ``~debug_image`` (rgb8 with keypoints, crops and joints).
 
 A missing or wrong model, or a bad parameter, stops the node at startup (exit code 1) with the file
@@ -36,7 +40,8 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from human_tracker.core.crop_planner import plan_crops
 from human_tracker.core.depth_projection import FrameLocalisation, IntrinsicsError, localise_poses
-from human_tracker.core.params import ParameterError, from_mapping
+from human_tracker.core.params import ParameterError, from_mapping, topic_name_problem
+from human_tracker.core.throttle import KindThrottle, counted
 from human_tracker.core.pose_estimator import ModelLoadError, PoseEstimate, PoseEstimator
 from human_tracker.core.pose_params import PoseDetectorParams
 from human_tracker.core.transform_buffer import quaternion_to_matrix
@@ -166,6 +171,7 @@ class PoseDetectorNode:
         self._last_sync_wall: Optional[float] = None
         self._last_stamp: Optional[rospy.Time] = None
         self._candidates: Dict[str, Any] = {"people": None, "legs": None}
+        self._throttle = KindThrottle(LOG_THROTTLE_S)
         self.tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(10.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
 
@@ -193,6 +199,12 @@ class PoseDetectorNode:
         self._watchdog = rospy.Timer(rospy.Duration(1.0), self._check_sync)
         self._worker = threading.Thread(target=self._run, name="pose_detector_worker", daemon=True)
         self._worker.start()
+
+    def _warn(self, kind: Any, message: str) -> None:
+        """Throttled warning, one throttle per problem ``kind``, counting what it hid."""
+        n = self._throttle(kind)
+        if n is not None:
+            rospy.logwarn(counted(message, n))
 
     # --- callbacks (cheap: store and return) ---------------------------------------------------------
     def _on_colour(self, _msg: Image) -> None:
@@ -231,8 +243,9 @@ class PoseDetectorNode:
             try:
                 self.process(*frame)
             except Exception as exc:  # a bug must not kill the worker silently
-                rospy.logerr_throttle(LOG_THROTTLE_S,
-                                      f"pose_detector: frame failed: {type(exc).__name__}: {exc}")
+                n = self._throttle(("frame_failed", type(exc).__name__))
+                if n is not None:
+                    rospy.logerr(counted(f"pose_detector: frame failed: {type(exc).__name__}: {exc}", n))
             rest = period - (time.monotonic() - started)
             if rest > 0:
                 time.sleep(rest)
@@ -251,26 +264,37 @@ class PoseDetectorNode:
             depth_array = image_to_depth(depth)
             intrinsics = camera_info_to_intrinsics(info)
         except (ImageEncodingError, IntrinsicsError) as exc:
-            rospy.logwarn_throttle(LOG_THROTTLE_S, f"pose_detector: frame skipped, no output: {exc}")
+            self._warn(type(exc).__name__, f"pose_detector: frame skipped, no output: {exc}")
             return
+        if depth_array.shape[:2] != rgb.shape[:2]:
+            self._warn("depth_size", f"pose_detector: depth image {depth_array.shape[1]}x"
+                                     f"{depth_array.shape[0]} on {self._topics[1]} differs from the colour "
+                                     f"image {rgb.shape[1]}x{rgb.shape[0]} on {self._topics[0]}: depth "
+                                     "pixels looked up rescaled (is the depth aligned to colour?)")
         crops = None
         if self.estimator.needs_crops:
             groups, problems = gather_candidates(self.tf_buffer, list(self._candidates.values()),
                                                  colour.header.frame_id, stamp,
                                                  self.params.candidate_max_age_s)
             for problem in problems:
-                rospy.logwarn_throttle(LOG_THROTTLE_S, f"pose_detector: {problem}; full frame only")
+                self._warn(("candidates", problem.split(" (")[0]), f"pose_detector: {problem}; full frame only")
             crops = plan_crops(groups, intrinsics, rgb.shape[1], rgb.shape[0], self.params)
         estimate: PoseEstimate = self.estimator.estimate(rgb, crops)
         frame = localise_poses(estimate.poses, depth_array, rgb.shape[:2], intrinsics, self.params)
         if frame.error:
-            rospy.logwarn_throttle(LOG_THROTTLE_S, f"pose_detector: frame refused, no output: {frame.error}")
+            self._warn("frame_refused", f"pose_detector: frame refused, no output: {frame.error}")
             return
+        if not frame.complete:
+            kind = "depth_blind" if frame.depth_blind else "unlocated"
+            self._warn(kind, f"pose_detector: no usable depth on {self._topics[1]}: "
+                             f"{frame.incomplete_reason()}; publishing the frame as coverage PARTIAL "
+                             "(no information, not 'nobody')")
         for result in frame.results:
             if result.detection is None:
                 rospy.logdebug(f"pose_detector: person (score {result.pose.score:.2f}) dropped: "
                                f"{result.reason}")
-        batch = DetectionBatch(stamp.to_sec(), colour.header.frame_id, SOURCE_CAMERA, frame.detections)
+        batch = DetectionBatch(stamp.to_sec(), colour.header.frame_id, SOURCE_CAMERA, frame.detections,
+                               complete=frame.complete)
         self.pub.publish(detections_to_msg(batch, stamp))
         if self.marker_pub.get_num_connections() > 0:
             self.marker_pub.publish(markers_msg(colour.header, frame))
@@ -283,6 +307,11 @@ def main() -> None:
     """Entry point of the ``pose_detector`` node."""
     rospy.init_node("pose_detector")
     try:
+        for key in ("camera/color/image_raw", "camera/aligned_depth_to_color/image_raw",
+                    "camera/color/camera_info", "camera_people", "people", "legs"):
+            problem = topic_name_problem(key, rospy.resolve_name(key), rospy.get_namespace())
+            if problem:
+                raise ParameterError(problem)
         params = from_mapping(PoseDetectorParams, rospy.get_param("~", {}), context=rospy.get_name())
         estimator = PoseEstimator.from_path(params.model_path, params)
     except (ParameterError, ModelLoadError) as exc:
