@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """rostest (issue 12, D1): zero / NaN depth for 5 s with a LiDAR person in the camera's view -> the
 person survives, as it does with depth everywhere but at the person the colour image shows (2 s);
-then valid depth with nobody in the colour image -> the camera's false-positive
+then valid depth (half resolution: warned, used rescaled) with nobody in the colour image -> the
+camera's false-positive
 check removes the LiDAR-only person (so the check is live in this set-up, and the survival is due to
 the blind frames being marked coverage PARTIAL).
 
@@ -122,8 +123,8 @@ class BlindCameraTest(unittest.TestCase):
                 holed = np.full((480, 640), 2000, np.uint16)
                 holed[250:351, 270:371] = 0
                 colour, depth = with_person, numpy_to_image(holed, "16UC1", OPTICAL, stamp)
-            else:                                        # valid depth, nobody in the image
-                colour, depth = nobody, numpy_to_image(np.full((480, 640), 2000, np.uint16), "16UC1",
+            else:                # valid depth (half resolution, same aspect), nobody in the image
+                colour, depth = nobody, numpy_to_image(np.full((240, 320), 2000, np.uint16), "16UC1",
                                                        OPTICAL, stamp)
             pubs[0].publish(numpy_to_image(colour, "rgb8", OPTICAL, stamp))
             pubs[1].publish(depth)
@@ -176,6 +177,10 @@ class BlindCameraTest(unittest.TestCase):
                                   8.0), "a seeing camera did not remove the LiDAR-only person")
         cam = self.since(self.camera, t2 + rospy.Duration(0.5))
         self.assertTrue(cam and all(m.coverage == Detections.COVERAGE_FULL for m in cam))
+        with self.lock:
+            texts = [log.msg for log in self.logs]
+        self.assertTrue(any("depth image 320x240 on " + DEPTH_TOPIC in t and "colour image 640x480" in t
+                            for t in texts), "no warning about the depth/colour size mismatch")
 
 
 if __name__ == "__main__":

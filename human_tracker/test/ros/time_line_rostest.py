@@ -98,6 +98,26 @@ class TimeLineTest(unittest.TestCase):
                         "People stamped outside the live time line")
         self.assertFalse(any("tracker reset" in t for t in self.log_texts()), "a single batch reset the tracker")
 
+    def test_3_implausible_detections_are_dropped_with_a_counted_warning(self):
+        first = len(self.received(self.people))
+        for _ in range(10):
+            self.pub.publish(legs(rospy.Time.now(), 1e200))
+            time.sleep(0.1)
+        time.sleep(0.5)
+        self.assertTrue(any("max_detection_range" in t and "/legs" in t for t in self.log_texts()),
+                        "no warning about the implausible range")
+        far = [p for m in self.received(self.people)[first:] for p in m.people if abs(p.position.x) > 100]
+        self.assertEqual(far, [], "a person at 1e200 m was published")
+
+    def test_4_an_empty_topic_name_is_refused_at_startup(self):
+        import roslib.packages
+
+        node = roslib.packages.find_node("human_tracker", "fusion")[0]
+        out = subprocess.run([node, "__name:=fusion_bad_topic", "people:=/"], capture_output=True, text=True,
+                             timeout=30)
+        self.assertNotEqual(out.returncode, 0)
+        self.assertIn("topic people", out.stdout + out.stderr)
+
     def test_2_bag_loop_resets_and_tracking_resumes_on_the_bag_time_line(self):
         tmp = tempfile.TemporaryDirectory(prefix="time_line_rostest_")
         path = Path(tmp.name) / "legs.bag"
