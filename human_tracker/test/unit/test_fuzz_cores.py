@@ -23,7 +23,7 @@ from human_tracker.core.tracker import REJECTED_OFF_TIME_LINE, CameraView, Track
 from human_tracker.core.tracker_params import TrackerParams  # noqa: E402
 from human_tracker.core.types import SOURCE_CAMERA, SOURCE_LIDAR, Detection, DetectionBatch  # noqa: E402
 
-FUZZ = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+FUZZ = settings(max_examples=150, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
 F32 = np.float32
 
 any_float = st.floats(allow_nan=True, allow_infinity=True)

@@ -17,7 +17,7 @@ from social_eval.core.personal_space import (LETHAL_COST, PersonalSpaceParams, c
                                              max_personal_space_cost, personal_space_cost,
                                              personal_space_value)
 
-FUZZ = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+FUZZ = settings(max_examples=150, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 @st.composite
@@ -82,7 +82,7 @@ def test_max_over_people_dominates_each_and_absent_people_cost_nothing(p, people
     assert np.all(personal_space_cost(p, np.array([np.inf, 0.0]), np.zeros(2), q) == 0)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60, deadline=None, database=None)
 @given(params(), st.tuples(coord, coord), velocity, st.floats(1.0, 254.0))
 def test_contour_polygon_is_finite_closed_and_around_the_person(p, xy, v, level):
     poly = contour_polygon(p, np.array(xy), np.array(v), level)
