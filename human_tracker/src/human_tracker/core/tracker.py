@@ -258,7 +258,9 @@ class Tracker:
                ) -> UpdateResult:
         """Apply ``batch`` now, bypassing the reorder buffer (batches must come in stamp order).
 
-        See :meth:`submit` for the parameters.
+        No time-line check either (offline replay of a stamp-sorted bag): a batch more than
+        ``clock_jump_back`` older than :attr:`time` resets at once. Live input goes through
+        :meth:`submit`. See :meth:`submit` for the parameters.
         """
         stamp = float(batch.stamp)
         if not math.isfinite(stamp):

@@ -9,8 +9,9 @@ Bad input (each kind of problem has its own throttle; every warning names the to
 the throttle hid): a batch stamped 0 (unset header) is dropped; detections farther than
 ``max_detection_range`` from their sensor are dropped; a batch off the tracker's time line is not
 used (logged with its own stamp); a camera frame whose ``coverage`` is ``COVERAGE_PARTIAL`` (no
-usable depth) updates tracks but counts no camera misses. ``people`` is never stamped 0 nor outside
-the tracker's time line.
+usable depth) updates tracks but counts no camera misses. ``people`` is never stamped 0, and while
+batches arrive it is stamped on their time line (the minimum-rate timer uses ROS time only once no
+batch has been applied for ``max_future_jump`` seconds).
 """
 from __future__ import annotations
 
