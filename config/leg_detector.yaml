@@ -16,8 +16,9 @@ min_points_per_cluster: 3
 max_detect_distance: 8.0
 
 # A cluster is a leg when the classifier's leg probability is at least this.
-# unit: probability; range: [0, 1]; default: 0.7 (see models/leg_classifier_MODEL_CARD.md)
-leg_probability_threshold: 0.7
+# unit: probability; range: [0, 1]; default: 0.735 (chosen by train_leg_classifier on the training
+# blocks, see models/leg_classifier_MODEL_CARD.md "Thresholds")
+leg_probability_threshold: 0.735
 
 # Two legs whose centres are at most this far apart form one person (at their midpoint).
 # A walking person's legs are up to ~0.75 m apart mid-stride (social_sim gait; angusleigh/leg_tracker
@@ -33,6 +34,12 @@ lone_leg_confidence_scale: 0.5
 # Whether a leg without a partner is reported as a (low-confidence) person.
 # unit: bool; default: true
 publish_lone_legs: true
+
+# A leg without a partner is reported (as a person) only when its leg probability is at least this;
+# stricter than leg_probability_threshold because one leg-like cluster alone is mostly furniture.
+# unit: probability; range: [0, 1]; default: 0.735 (chosen by train_leg_classifier on the training
+# blocks, see models/leg_classifier_MODEL_CARD.md "Thresholds")
+lone_leg_probability_threshold: 0.735
 
 # Standard deviation added isotropically to every detection's covariance (on top of the cluster
 # spread).

@@ -32,7 +32,6 @@ except ImportError:  # next to human_tracker in the source tree
 from human_tracker.core import training_data as td
 from human_tracker.core.leg_classifier import LegClassifier, default_model_path
 from human_tracker.core.leg_detector import LegDetector
-from human_tracker.core.leg_features import compute_features
 from human_tracker.core.leg_pairing import pair_legs
 from human_tracker.core.leg_params import LegDetectorParams
 
@@ -73,7 +72,7 @@ def time_scan(detector: LegDetector, scan) -> np.ndarray:
     t0 = time.perf_counter()
     clusters = detector.cluster(scan)
     t1 = time.perf_counter()
-    features = compute_features(clusters)
+    features = detector.features(scan, clusters)
     t2 = time.perf_counter()
     probabilities = detector.classify(features)
     t3 = time.perf_counter()

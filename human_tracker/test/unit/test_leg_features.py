@@ -5,11 +5,12 @@ import numpy as np
 import pytest
 
 from human_tracker.core import leg_features as lf
-from human_tracker.core.leg_features import FEATURE_NAMES, RADIUS_CAP, compute_features, leg_centres
+from human_tracker.core.leg_features import (SHAPE_FEATURE_NAMES, RADIUS_CAP, compute_features,
+                                             leg_centres)
 from human_tracker.core.scan_clustering import ScanClusters, cluster_scan
 from human_tracker.core.training_data import render_synthetic_scan
 
-COL = {name: i for i, name in enumerate(FEATURE_NAMES)}
+COL = {name: i for i, name in enumerate(SHAPE_FEATURE_NAMES)}
 
 
 def clusters_of(*point_sets):
@@ -99,12 +100,12 @@ def test_vectorised_features_equal_features_of_each_cluster_alone():
     together = compute_features(clusters_of(*sets))
     alone = np.vstack([compute_features(clusters_of(s)) for s in sets])
     np.testing.assert_allclose(together, alone, rtol=1e-9, atol=1e-12)
-    assert together.shape == (4, len(FEATURE_NAMES))
+    assert together.shape == (4, len(SHAPE_FEATURE_NAMES))
     assert np.all(np.isfinite(together))
 
 
 def test_no_clusters_give_an_empty_feature_matrix():
-    assert compute_features(ScanClusters.empty()).shape == (0, len(FEATURE_NAMES))
+    assert compute_features(ScanClusters.empty()).shape == (0, len(SHAPE_FEATURE_NAMES))
 
 
 def test_square_line_has_unit_obliquity_and_a_grazing_wall_a_large_one():

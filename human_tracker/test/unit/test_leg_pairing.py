@@ -61,3 +61,11 @@ def test_mid_stride_legs_seventy_cm_apart_are_one_person_by_default():
     people = pair_legs([leg(2.0, -0.35), leg(2.0, 0.35)], LegDetectorParams())
     assert len(people) == 1
     np.testing.assert_allclose(people[0].position[:2], [2.0, 0.0])
+
+
+def test_a_lone_leg_needs_the_lone_leg_threshold_a_paired_one_does_not():
+    params = LegDetectorParams(leg_probability_threshold=0.5, lone_leg_probability_threshold=0.9)
+    assert pair_legs([leg(1.0, 0.0, 0.6)], params) == []
+    assert len(pair_legs([leg(1.0, 0.0, 0.95)], params)) == 1
+    pair = pair_legs([leg(1.0, 0.0, 0.6), leg(1.0, 0.3, 0.6)], params)
+    assert len(pair) == 1 and pair[0].confidence == pytest.approx(1 - 0.4 * 0.4)

@@ -11,8 +11,8 @@ from typing import List, Optional
 import numpy as np
 
 from human_tracker.core.leg_classifier import LegClassifier
-from human_tracker.core.leg_features import (FEATURE_NAMES, cluster_covariances, compute_features,
-                                             leg_centres)
+from human_tracker.core.leg_features import (FEATURE_NAMES, cluster_covariances, leg_centres,
+                                             scan_features)
 from human_tracker.core.leg_pairing import Leg, pair_legs
 from human_tracker.core.leg_params import LegDetectorParams
 from human_tracker.core.scan_clustering import (ScanClusters, cluster_scan, scan_geometry_problem,
@@ -102,6 +102,11 @@ class LegDetector:
                             scan.range_max, gap=self.params.cluster_distance,
                             min_points=self.params.min_points_per_cluster)
 
+    def features(self, scan: Scan, clusters: ScanClusters) -> np.ndarray:
+        """Stage 2: the classifier's input rows (shape + scene context) of ``clusters`` of ``scan``."""
+        return scan_features(clusters, scan.ranges, scan.range_min, scan.range_max,
+                             scan.angle_increment)
+
     def classify(self, features: np.ndarray) -> np.ndarray:
         """Stage 3: leg probability per feature row, NaN beyond ``max_detect_distance``."""
         probabilities = np.full(features.shape[0], np.nan)
@@ -115,8 +120,13 @@ class LegDetector:
         The position is :func:`~human_tracker.core.leg_features.leg_centres`' estimate of the leg
         axis, not the centroid of the visible arc (which lies ~0.8 leg radii nearer the laser).
         """
+        return self.legs_at(clusters, probabilities, self.params.leg_probability_threshold)
+
+    @staticmethod
+    def legs_at(clusters: ScanClusters, probabilities: np.ndarray, threshold: float) -> List[Leg]:
+        """:meth:`legs` at another probability ``threshold`` (evaluation, model selection)."""
         with np.errstate(invalid="ignore"):
-            chosen = np.flatnonzero(probabilities >= self.params.leg_probability_threshold)
+            chosen = np.flatnonzero(probabilities >= threshold)
         if chosen.size == 0:
             return []
         centres = leg_centres(clusters)[chosen]
@@ -144,7 +154,7 @@ class LegDetector:
             return LegDetectionResult(problem=problem)
         n_valid = count_valid_beams(scan)
         clusters = self.cluster(scan)
-        features = compute_features(clusters)
+        features = self.features(scan, clusters)
         probabilities = self.classify(features)
         legs = self.legs(clusters, probabilities)
         return LegDetectionResult(people=pair_legs(legs, self.params), legs=legs, clusters=clusters,

@@ -26,10 +26,11 @@ from typing import Tuple
 
 import numpy as np
 
+from human_tracker.core.leg_context_features import CONTEXT_FEATURE_NAMES, context_features
 from human_tracker.core.scan_clustering import ScanClusters
 
-#: Column order of :func:`compute_features`; stored in the ONNX model's metadata and checked on load.
-FEATURE_NAMES: Tuple[str, ...] = (
+#: Column order of :func:`compute_features` (the shape of each cluster on its own).
+SHAPE_FEATURE_NAMES: Tuple[str, ...] = (
     "n_points",                  # number of points
     "std",                       # m, sqrt(sum |p - mean|^2 / (n - 1))
     "mean_abs_median_dev",       # m, mean distance of the points from the (x, y) median
@@ -49,6 +50,11 @@ FEATURE_NAMES: Tuple[str, ...] = (
     "spacing_obliquity",         # 1, mean segment length / (distance * subtended angle / (n - 1))
     "boundary_regularity_ratio",  # 1, boundary_regularity / mean segment length
 )
+
+#: Column order of :func:`scan_features`, the classifier's input: the shape features, then the
+#: scene-context features of :mod:`~human_tracker.core.leg_context_features`. Stored in the ONNX
+#: model's metadata and checked on load.
+FEATURE_NAMES: Tuple[str, ...] = SHAPE_FEATURE_NAMES + CONTEXT_FEATURE_NAMES
 
 #: Radius reported for (almost) collinear clusters, whose best-fit circle is unbounded (m).
 RADIUS_CAP = 10.0
@@ -201,7 +207,8 @@ def _subtended_angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def compute_features(clusters: ScanClusters) -> np.ndarray:
-    """Feature matrix of all clusters of a scan.
+    """Shape features of all clusters of a scan (each cluster on its own; see :func:`scan_features`
+    for the classifier's full input).
 
     Parameters
     ----------
@@ -210,12 +217,12 @@ def compute_features(clusters: ScanClusters) -> np.ndarray:
 
     Returns
     -------
-    np.ndarray, shape (K, len(FEATURE_NAMES)), float64
-        One row per cluster, columns in :data:`FEATURE_NAMES` order.
+    np.ndarray, shape (K, len(SHAPE_FEATURE_NAMES)), float64
+        One row per cluster, columns in :data:`SHAPE_FEATURE_NAMES` order.
     """
     k = clusters.n_clusters
     if k == 0:
-        return np.zeros((0, len(FEATURE_NAMES)))
+        return np.zeros((0, len(SHAPE_FEATURE_NAMES)))
     p = clusters.points
     starts, n = clusters.starts, clusters.counts
     ends = starts + n - 1
@@ -286,3 +293,29 @@ def compute_features(clusters: ScanClusters) -> np.ndarray:
                             boundary_regularity, mean_curvature, mean_angular_difference, iav,
                             iav_std, distance, distance / nf, projected_width, spacing_obliquity,
                             regularity_ratio))
+
+
+def scan_features(clusters: ScanClusters, ranges: np.ndarray, range_min: float, range_max: float,
+                  angle_increment: float) -> np.ndarray:
+    """The classifier's input for all clusters of one scan: shape and scene-context features.
+
+    Parameters
+    ----------
+    clusters : ScanClusters
+        Clusters of the scan (clustered from the same ``ranges``).
+    ranges : array_like, shape (N,)
+        All ranges of the scan (m).
+    range_min, range_max : float
+        Valid range interval (m).
+    angle_increment : float
+        rad (sign = beam order).
+
+    Returns
+    -------
+    np.ndarray, shape (K, len(FEATURE_NAMES)), float64
+        Columns in :data:`FEATURE_NAMES` order.
+    """
+    if clusters.n_clusters == 0:
+        return np.zeros((0, len(FEATURE_NAMES)))
+    return np.hstack((compute_features(clusters),
+                      context_features(clusters, ranges, range_min, range_max, angle_increment)))

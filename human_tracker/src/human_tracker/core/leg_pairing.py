@@ -5,7 +5,9 @@ person's confidence ``1 - (1 - p1)(1 - p2)`` is higher than either leg's, becaus
 leg-shaped clusters side by side are rarer in clutter than one. Pairs are formed greedily, closest
 first, so each leg belongs to at most one person. A leg without a partner (the other one occluded) is
 a person of lower confidence ``p * lone_leg_confidence_scale`` whose body centre is somewhere beside
-the leg, hence its extra position variance.
+the leg, hence its extra position variance; it is reported only when its probability reaches
+``lone_leg_probability_threshold``, stricter than a paired leg's: on real scans of furnished rooms a
+single leg-like cluster is far more often a chair or table leg than two of them side by side are.
 """
 from __future__ import annotations
 
@@ -50,6 +52,7 @@ def pair_legs(legs: List[Leg], params: LegDetectorParams) -> List[Detection]:
         Legs of one scan, scan frame.
     params : LegDetectorParams
         Uses ``max_leg_pair_distance``, ``lone_leg_confidence_scale``, ``publish_lone_legs``,
+        ``lone_leg_probability_threshold``,
         ``position_std_floor`` and ``lone_leg_position_std``.
 
     Returns
@@ -85,6 +88,8 @@ def pair_legs(legs: List[Leg], params: LegDetectorParams) -> List[Detection]:
         lone_var = params.lone_leg_position_std ** 2 * np.eye(2)
         for i in np.flatnonzero(~used):
             leg = legs[i]
+            if leg.probability < params.lone_leg_probability_threshold:
+                continue
             people.append(Detection(np.array([leg.position[0], leg.position[1], 0.0]),
                                     leg.covariance + floor + lone_var,
                                     float(leg.probability * params.lone_leg_confidence_scale),

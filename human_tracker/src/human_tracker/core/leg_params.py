@@ -27,6 +27,8 @@ class LegDetectorParams:
         A person seen as a single leg gets confidence = leg probability * this.
     publish_lone_legs : bool
         Whether a leg without a partner is reported as a person at all.
+    lone_leg_probability_threshold : float
+        A leg without a partner is reported only when its probability is at least this.
     position_std_floor : float
         m; standard deviation added isotropically to every detection's covariance.
     lone_leg_position_std : float
@@ -40,10 +42,11 @@ class LegDetectorParams:
     cluster_distance: float = 0.13
     min_points_per_cluster: int = 3
     max_detect_distance: float = 8.0
-    leg_probability_threshold: float = 0.7
+    leg_probability_threshold: float = 0.735
     max_leg_pair_distance: float = 0.8
     lone_leg_confidence_scale: float = 0.5
     publish_lone_legs: bool = True
+    lone_leg_probability_threshold: float = 0.735
     position_std_floor: float = 0.05
     lone_leg_position_std: float = 0.15
     model_path: str = ""
@@ -70,6 +73,7 @@ class LegDetectorParams:
         unit_interval("lone_leg_confidence_scale", allow_zero=False)
         require(isinstance(self.publish_lone_legs, bool), "publish_lone_legs",
                 f"must be a bool, got {self.publish_lone_legs!r}")
+        unit_interval("lone_leg_probability_threshold", allow_zero=True)
         positive("position_std_floor")
         require(math.isfinite(self.lone_leg_position_std) and self.lone_leg_position_std >= 0,
                 "lone_leg_position_std", f"must be a finite number >= 0, got {self.lone_leg_position_std}")

@@ -29,8 +29,8 @@ from typing import Callable, Iterable, Iterator, List, Optional, Sequence, Tuple
 import numpy as np
 
 from human_tracker.core.leg_detector import Scan
-from human_tracker.core.leg_features import FEATURE_NAMES, compute_features
-from human_tracker.core.scan_clustering import cluster_scan
+from human_tracker.core.leg_features import FEATURE_NAMES, scan_features
+from human_tracker.core.scan_clustering import ScanClusters, cluster_scan
 
 #: Positive bags and their topics (scan, labels), negative bag and its scan topics.
 POSITIVE_BAGS: Tuple[str, ...] = tuple(f"positive_{i}_extracted.bag" for i in (1, 2, 3, 4, 6))
@@ -75,6 +75,10 @@ class LabelledScan:
         Position of the scan in its sequence (0-based).
     sequence_length : int
         Number of scans in the sequence.
+    stamp : float
+        Header stamp of the scan (s); NaN when unknown.
+    frame_id : str
+        Header frame of the scan.
     """
 
     scan: Scan
@@ -82,6 +86,8 @@ class LabelledScan:
     sequence: str
     index: int
     sequence_length: int
+    stamp: float = float("nan")
+    frame_id: str = ""
 
 
 def read_bag_scans(path: Path, topics: Sequence[str]) -> dict:
@@ -99,6 +105,14 @@ def scan_from_message(msg) -> Scan:
     """:class:`Scan` from a ``sensor_msgs/LaserScan`` (or any object with its fields)."""
     return Scan(np.asarray(msg.ranges, dtype=float), msg.angle_min, msg.angle_max,
                 msg.angle_increment, msg.range_min, msg.range_max)
+
+
+def _header(msg) -> Tuple[float, str]:
+    """(stamp s, frame_id) of a message's header; (NaN, "") without one."""
+    header = getattr(msg, "header", None)
+    if header is None:
+        return float("nan"), ""
+    return float(header.stamp.secs + 1e-9 * header.stamp.nsecs), str(header.frame_id)
 
 
 def iter_labelled_scans(directory: Optional[Path] = None, positives: bool = True,
@@ -120,13 +134,15 @@ def iter_labelled_scans(directory: Optional[Path] = None, positives: bool = True
             n = min(len(scans), len(labels))
             for i in range(n):
                 xy = np.array([[p.position.x, p.position.y] for p in labels[i].poses]).reshape(-1, 2)
-                yield LabelledScan(scan_from_message(scans[i]), xy, f"{name}:{POSITIVE_SCAN_TOPIC}", i, n)
+                yield LabelledScan(scan_from_message(scans[i]), xy, f"{name}:{POSITIVE_SCAN_TOPIC}", i, n,
+                                   *_header(scans[i]))
     if negatives:
         msgs = read_bag_scans(directory / NEGATIVE_BAG, NEGATIVE_SCAN_TOPICS)
         for topic in NEGATIVE_SCAN_TOPICS:
             n = len(msgs[topic])
             for i, msg in enumerate(msgs[topic]):
-                yield LabelledScan(scan_from_message(msg), None, f"{NEGATIVE_BAG}:{topic}", i, n)
+                yield LabelledScan(scan_from_message(msg), None, f"{NEGATIVE_BAG}:{topic}", i, n,
+                                   *_header(msg))
 
 
 @dataclass
@@ -178,14 +194,30 @@ def label_clusters(item: LabelledScan, gap: float = 0.13, min_points: int = 3,
     s = item.scan
     clusters = cluster_scan(s.ranges, s.angle_min, s.angle_increment, s.range_min, s.range_max,
                             gap=gap, min_points=min_points)
-    features = compute_features(clusters)
-    if item.labels is None:
-        return features, np.zeros(features.shape[0], dtype=int)
-    if item.labels.shape[0] == 0 or clusters.n_clusters == 0:
-        return np.zeros((0, len(FEATURE_NAMES))), np.zeros(0, dtype=int)
-    d = np.linalg.norm(clusters.centroids()[:, None, :] - item.labels[None, :, :], axis=2)
-    matched = d.min(axis=1) <= match_tolerance
-    return features[matched], np.ones(int(matched.sum()), dtype=int)
+    features = scan_features(clusters, s.ranges, s.range_min, s.range_max, s.angle_increment)
+    labels = cluster_labels(clusters, item.labels, match_tolerance)
+    usable = labels >= 0
+    return features[usable], labels[usable]
+
+
+#: :func:`cluster_labels` value of a positive-bag cluster that matches no label (not used).
+UNLABELLED = -1
+
+
+def cluster_labels(clusters: ScanClusters, labels: Optional[np.ndarray],
+                   match_tolerance: float = 0.05) -> np.ndarray:
+    """Label of every cluster of a scan: 1 leg, 0 not a leg, :data:`UNLABELLED` unknown.
+
+    ``labels`` None (a negative-bag scan): every cluster is 0. Otherwise a cluster whose centroid
+    lies within ``match_tolerance`` (m) of a labelled leg is 1 and the others are unknown.
+    """
+    k = clusters.n_clusters
+    if labels is None:
+        return np.zeros(k, dtype=int)
+    if labels.shape[0] == 0 or k == 0:
+        return np.full(k, UNLABELLED, dtype=int)
+    d = np.linalg.norm(clusters.centroids()[:, None, :] - labels[None, :, :], axis=2)
+    return np.where(d.min(axis=1) <= match_tolerance, 1, UNLABELLED).astype(int)
 
 
 def build_dataset(items: Iterable[LabelledScan], test_fraction: float = 0.2, gap: float = 0.13,
@@ -390,7 +422,7 @@ def label_sim_clusters(item: SimScan, gap: float = 0.13, min_points: int = 3,
     positive = one_fraction >= SIM_MIN_LEG_FRACTION
     negative = any_fraction <= SIM_MAX_LEG_FRACTION
     kept = np.flatnonzero(positive | negative)
-    features = compute_features(clusters)[kept]
+    features = scan_features(clusters, s.ranges, s.range_min, s.range_max, s.angle_increment)[kept]
     return features, positive[kept].astype(int), clusters, kept
 
 
