@@ -9,10 +9,11 @@ from human_tracker.core.leg_features import FEATURE_NAMES
 from human_tracker.core.leg_params import LegDetectorParams
 
 #: Held-out per-cluster figures the committed model must beat at the default threshold (the model
-#: card reports the measured values: 0.64 recall, 0.35 precision, 4.4 % false positives).
-MIN_RECALL = 0.5
-MIN_PRECISION = 0.25
-MAX_FALSE_POSITIVE_RATE = 0.08
+#: card reports the measured values: 0.70 recall, 0.67 precision, 1.3 % false positives; the
+#: previous model's 0.64 / 0.35 / 4.4 % would now fail).
+MIN_RECALL = 0.65
+MIN_PRECISION = 0.6
+MAX_FALSE_POSITIVE_RATE = 0.02
 
 
 def tiny_forest_onnx(path, n_features, feature_names=None):

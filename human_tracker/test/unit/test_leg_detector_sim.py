@@ -46,7 +46,8 @@ def found_rate(detector, world, robot_start, controller, duration, seeds):
 def test_robot_driving_up_a_corridor_finds_the_standing_person_in_most_ld19_scans(detector):
     # Robot from 3.1 m to 1.3 m of the person at 0.4 m/s; the person faces the corridor centre, so
     # one leg is often hidden behind the other and a lone leg is reported where it is, ~0.1 m beside
-    # the body centre. Measured with the committed model: 122 of 141 scans (87 %; seeds 1-5: 68-98 %).
+    # the body centre. Measured with the committed model: 112 of 141 scans (79 %; the previous, shape-only
+    # model: 122, 87 %).
     rate, n = found_rate(detector, "corridor_standing_person.yaml", (5.0, 0.0, 0.0),
                          lambda sim: (0.4, 0.0), duration=5.0, seeds=SEEDS)
     assert n >= 120
@@ -57,7 +58,7 @@ def test_standing_robot_finds_the_person_walking_across_its_path_in_most_ld19_sc
     # The person crosses 2 m in front of the robot at 1 m/s, legs up to 0.75 m apart mid-stride
     # (keeping its personal distance from the robot it bends ~0.35 m away, passing 2.2 m from it).
     # Misses are mostly a lone visible leg mid-stride, ~0.3 m from the body centre. Measured with the
-    # committed model: 95 of 127 scans (75 %; seeds 1-5: 67-91 %).
+    # committed model: 96 of 127 scans (76 %; the previous model: 95, 75 %).
     rate, n = found_rate(detector, "crossing_person.yaml", (3.0, 0.0, 0.0), None, duration=12.0,
                          seeds=SEEDS)
     assert n >= 100
