@@ -35,10 +35,12 @@ lone_leg_confidence_scale: 0.5
 # unit: bool; default: true
 publish_lone_legs: true
 
-# A leg without a partner is reported (as a person) only when its leg probability is at least this;
-# stricter than leg_probability_threshold because one leg-like cluster alone is mostly furniture.
+# A leg without a partner is reported (as a person) only when its leg probability is at least this.
+# Higher than leg_probability_threshold = fewer false people (one leg-like cluster alone is often
+# furniture) but fewer people found (about half of the real labelled scans show the person as one
+# cluster); the model card's "Thresholds" table gives the trade-off.
 # unit: probability; range: [0, 1]; default: 0.735 (chosen by train_leg_classifier on the training
-# blocks, see models/leg_classifier_MODEL_CARD.md "Thresholds")
+# blocks: best out-of-fold person recall at <= 2 people per scan)
 lone_leg_probability_threshold: 0.735
 
 # Standard deviation added isotropically to every detection's covariance (on top of the cluster

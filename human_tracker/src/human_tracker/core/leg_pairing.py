@@ -6,8 +6,9 @@ leg-shaped clusters side by side are rarer in clutter than one. Pairs are formed
 first, so each leg belongs to at most one person. A leg without a partner (the other one occluded) is
 a person of lower confidence ``p * lone_leg_confidence_scale`` whose body centre is somewhere beside
 the leg, hence its extra position variance; it is reported only when its probability reaches
-``lone_leg_probability_threshold``, stricter than a paired leg's: on real scans of furnished rooms a
-single leg-like cluster is far more often a chair or table leg than two of them side by side are.
+``lone_leg_probability_threshold``, which may be set stricter than a paired leg's: on real scans of
+furnished rooms a single leg-like cluster is more often a chair or table leg than two side by side
+are (the model card's "Thresholds" table shows what a stricter value costs in person recall).
 """
 from __future__ import annotations
 
