@@ -14,8 +14,9 @@ from hypothesis import strategies as st  # noqa: E402
 from hypothesis.extra import numpy as hnp  # noqa: E402
 
 from human_tracker.core.association import assign, gate_threshold, mahalanobis_squared  # noqa: E402
-from human_tracker.core.leg_features import (FEATURE_NAMES, cluster_covariances, compute_features,  # noqa: E402
-                                             leg_centres)
+from human_tracker.core.leg_features import (FEATURE_NAMES, SHAPE_FEATURE_NAMES,  # noqa: E402
+                                             cluster_covariances, compute_features, leg_centres,
+                                             scan_features)
 from human_tracker.core.motion_model import (predict_in_place, predict_many, process_noise,  # noqa: E402
                                              transition_matrix, update_many)
 from human_tracker.core.scan_clustering import cluster_scan, scan_geometry_problem  # noqa: E402
@@ -107,17 +108,21 @@ def cluster_sets(draw):
         ranges = draw(hnp.arrays(np.float64, n, elements=st.floats(0.05, 20.0)))
         if kind == "steps":
             ranges = np.round(ranges, 0) + 0.05
-    return cluster_scan(ranges, draw(st.floats(-math.pi, math.pi)), inc, 0.0, 25.0,
-                        gap=draw(st.floats(0.05, 1.0)), min_points=3)
+    clusters = cluster_scan(ranges, draw(st.floats(-math.pi, math.pi)), inc, 0.0, 25.0,
+                            gap=draw(st.floats(0.05, 1.0)), min_points=3)
+    return clusters, ranges, inc
 
 
 @FUZZ
 @given(cluster_sets())
-def test_leg_features_are_finite_with_the_documented_shapes(clusters):
+def test_leg_features_are_finite_with_the_documented_shapes(scan):
+    clusters, ranges, inc = scan
     k = clusters.n_clusters
     features = compute_features(clusters)
-    assert features.shape == (k, len(FEATURE_NAMES)) and features.dtype == np.float64
-    assert np.all(np.isfinite(features)), FEATURE_NAMES
+    assert features.shape == (k, len(SHAPE_FEATURE_NAMES)) and features.dtype == np.float64
+    assert np.all(np.isfinite(features)), SHAPE_FEATURE_NAMES
+    full = scan_features(clusters, ranges, 0.0, 25.0, inc)  # the classifier's input: shape + context
+    assert full.shape == (k, len(FEATURE_NAMES)) and np.all(np.isfinite(full)), FEATURE_NAMES
     centres = leg_centres(clusters)
     assert centres.shape == (k, 2) and np.all(np.isfinite(centres))
     cov = cluster_covariances(clusters)
