@@ -280,7 +280,12 @@ bool Navigator::toGlobalFrame(const geometry_msgs::PoseStamped& in, geometry_msg
   }
   geometry_msgs::PoseStamped stamped = in;
   if (stamped.header.frame_id.empty())
+  {
+    // Documented behaviour (dwa_social/README.md): an empty frame_id means the global costmap's frame.
+    ROS_WARN("navigator: the goal has an empty frame_id; interpreting it in the global costmap frame '%s'",
+             global_costmap_->globalFrame().c_str());
     stamped.header.frame_id = global_costmap_->globalFrame();
+  }
   stamped.header.stamp = ros::Time(0);  // latest transform: goals are given once and meant "now"
   try
   {

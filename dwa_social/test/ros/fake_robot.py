@@ -6,6 +6,8 @@ Integrates ``cmd_vel`` (geometry_msgs/Twist) into a unicycle pose and publishes 
 latched ``/map`` (nav_msgs/OccupancyGrid: walls around an 8 x 6 m room and one box) and an empty
 ``scan`` (sensor_msgs/LaserScan, every beam +inf). Publishing ``True`` on ``~stop_odom``
 (std_msgs/Bool) stops the odom topic only (TF and scan go on), to exercise the navigator's watchdog.
+With ``--static-tf`` the start pose is published once as a static ``odom -> base_link`` on /tf_static
+(zero stamp in every lookup) and never moves in TF: a robot pose from static transforms only.
 """
 import argparse
 import math
@@ -65,8 +67,9 @@ class FakeRobot:
         Integration and odom rate in Hz.
     """
 
-    def __init__(self, x: float, y: float, yaw: float, rate: float) -> None:
+    def __init__(self, x: float, y: float, yaw: float, rate: float, static_tf: bool = False) -> None:
         self.x, self.y, self.yaw = x, y, yaw
+        self.static_pose = static_tf
         self.v = 0.0
         self.w = 0.0
         self.rate = rate
@@ -101,7 +104,18 @@ class FakeRobot:
         t.header.frame_id = "map"
         t.child_frame_id = "odom"
         t.transform.rotation.w = 1.0
-        self.static_tf.sendTransform(t)
+        transforms = [t]
+        if self.static_pose:
+            b = TransformStamped()
+            b.header.stamp = rospy.Time.now()
+            b.header.frame_id = "odom"
+            b.child_frame_id = "base_link"
+            b.transform.translation.x = self.x
+            b.transform.translation.y = self.y
+            b.transform.rotation.z = math.sin(self.yaw / 2.0)
+            b.transform.rotation.w = math.cos(self.yaw / 2.0)
+            transforms.append(b)
+        self.static_tf.sendTransform(transforms)
         grid = room_map()
         grid.header.stamp = rospy.Time.now()
         self.map_pub.publish(grid)
@@ -122,7 +136,8 @@ class FakeRobot:
         t.transform.translation.y = self.y
         t.transform.rotation.z = math.sin(self.yaw / 2.0)
         t.transform.rotation.w = math.cos(self.yaw / 2.0)
-        self.tf.sendTransform(t)
+        if not self.static_pose:
+            self.tf.sendTransform(t)
         if self.odom_enabled:
             odom = Odometry()
             odom.header.stamp = now
@@ -165,9 +180,11 @@ def main() -> None:
     parser.add_argument("--y", type=float, default=1.0, help="start y in odom (m)")
     parser.add_argument("--yaw", type=float, default=0.0, help="start yaw (rad)")
     parser.add_argument("--rate", type=float, default=50.0, help="integration rate (Hz)")
+    parser.add_argument("--static-tf", action="store_true",
+                        help="odom -> base_link once on /tf_static (the start pose), never on /tf")
     args = parser.parse_args(rospy.myargv()[1:])
     rospy.init_node("fake_robot")
-    FakeRobot(args.x, args.y, args.yaw, args.rate).spin()
+    FakeRobot(args.x, args.y, args.yaw, args.rate, args.static_tf).spin()
 
 
 if __name__ == "__main__":

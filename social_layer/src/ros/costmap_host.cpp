@@ -229,7 +229,9 @@ bool CostmapHost::getRobotPose(geometry_msgs::PoseStamped& pose) const
                       params_.robot_base_frame.c_str(), e.what());
     return false;
   }
-  const double age = (ros::Time::now() - t.header.stamp).toSec();
+  // A zero stamp is a static transform (/tf_static, e.g. a fixed map -> base_link or robot_state_publisher's
+  // fixed joints): valid at every time, so no age check, as costmap_2d's Costmap2DROS::getRobotPose.
+  const double age = t.header.stamp.isZero() ? 0.0 : (ros::Time::now() - t.header.stamp).toSec();
   if (age > params_.transform_tolerance)
   {
     ROS_WARN_THROTTLE(2.0, "%s: the transform %s -> %s is %.2f s old (transform_tolerance %.2f s)", name_.c_str(),

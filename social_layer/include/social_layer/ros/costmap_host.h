@@ -27,7 +27,7 @@ struct CostmapHostParams
 {
   std::string global_frame = "map";
   std::string robot_base_frame = "base_link";
-  double transform_tolerance = 0.3;  // s, maximum age of the robot pose
+  double transform_tolerance = 0.3;  // s, maximum age of the robot pose (not checked for a static, zero-stamp one)
   double update_frequency = 5.0;  // Hz, 0 = the owner calls updateOnce()
   double publish_frequency = 0.0;  // Hz, 0 = do not publish the grid
   double width = 10.0;  // m
@@ -53,7 +53,8 @@ public:
 
   void start();  // update and publish timers
   void stop();
-  //! Robot pose from TF + one layered update. False (and a throttled warning) when TF is missing.
+  //! Robot pose from TF + one layered update. False (and a throttled warning) when TF is missing or older
+  //! than transform_tolerance; a zero-stamp (static) transform has no age, as in Costmap2DROS.
   bool updateOnce();
   void publishOnce();
 
