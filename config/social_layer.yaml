@@ -11,6 +11,13 @@ people_topic: /people
 # People whose header stamp is older than this are dropped (also when the clock jumps back by more).
 # s, > 0, default 1.0.
 keep_time: 1.0
+# Plausibility: people farther than this from the robot (robot_base_frame in the costmap) are not drawn,
+# counted, with a throttled warning (a diverged track or a unit error would stretch the update box over
+# the whole costmap). m, > 0, default 50.
+max_person_range: 50.0
+# Plausibility: people faster than this are not drawn (their egg would cover the costmap: sigma_h =
+# velocity_scale * speed), counted, with a throttled warning. m/s, > 0, default 5.0.
+max_person_speed: 5.0
 # Cost at the person's centre. cost units, (0, 252], default 252 (the highest non-obstacle cost).
 amplitude: 252.0
 # Rounded costs below this are not written; also sets the extent of the update box. cost units,

@@ -30,7 +30,8 @@ add_library(social_layer_core
   src/core/static_layer.cpp
   src/core/observation.cpp
   src/core/obstacle_layer.cpp
-  src/core/inflation_layer.cpp)
+  src/core/inflation_layer.cpp
+  src/core/problem_counter.cpp)
 target_include_directories(social_layer_core PUBLIC include)
 set_target_properties(social_layer_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

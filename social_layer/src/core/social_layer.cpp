@@ -1,6 +1,7 @@
 // The social layer core (see social_layer.h).
 #include "social_layer/core/social_layer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -14,6 +15,10 @@ void SocialLayerParams::validate() const
   personal_space.validate();
   if (!(keep_time > 0.0) || !std::isfinite(keep_time))
     throw std::invalid_argument("keep_time must be > 0 s, got " + std::to_string(keep_time));
+  if (!(max_person_range > 0.0) || !std::isfinite(max_person_range))
+    throw std::invalid_argument("max_person_range must be > 0 m, got " + std::to_string(max_person_range));
+  if (!(max_person_speed > 0.0) || !std::isfinite(max_person_speed))
+    throw std::invalid_argument("max_person_speed must be > 0 m/s, got " + std::to_string(max_person_speed));
 }
 
 SocialLayer::SocialLayer(const SocialLayerParams& params, Clock clock)
@@ -29,15 +34,17 @@ PeopleUpdate SocialLayer::setPeople(const std::vector<PersonState>& people, doub
   PeopleUpdate result;
   std::vector<PersonState> kept;
   kept.reserve(people.size());
+  std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& p : people)
   {
-    if (p.finite())
-      kept.push_back(p);
-    else
+    if (!p.finite())
       ++result.skipped_non_finite;
+    else if (std::hypot(p.vx, p.vy) > params_.max_person_speed)
+      ++result.skipped_too_fast;
+    else
+      kept.push_back(p);
   }
   result.accepted = kept.size();
-  std::lock_guard<std::mutex> lock(mutex_);
   people_.swap(kept);
   stamp_ = stamp;
   have_people_ = true;
@@ -76,10 +83,20 @@ void SocialLayer::expire(double now)
   people_.clear();
 }
 
-void SocialLayer::updateBounds(double, double, double, double* min_x, double* min_y, double* max_x, double* max_y)
+void SocialLayer::updateBounds(double robot_x, double robot_y, double, double* min_x, double* min_y, double* max_x,
+                               double* max_y)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   expire(clock_());
+  // Implausibly far people (a diverged track, a unit error) would stretch the box over the whole grid.
+  const std::size_t before = people_.size();
+  const double range = params_.max_person_range;
+  people_.erase(std::remove_if(people_.begin(), people_.end(),
+                               [&](const PersonState& p) {
+                                 return !(std::hypot(p.x - robot_x, p.y - robot_y) <= range);
+                               }),
+                people_.end());
+  dropped_too_far_ += before - people_.size();
   Bounds box;
   for (const auto& p : people_)
     box.expand(personalSpaceBounds(p, params_.personal_space));
@@ -116,6 +133,12 @@ std::vector<PersonState> SocialLayer::people() const
 {
   std::lock_guard<std::mutex> lock(mutex_);
   return people_;
+}
+
+std::size_t SocialLayer::droppedTooFar() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return dropped_too_far_;
 }
 
 std::string SocialLayer::lastExpiryReason() const

@@ -41,7 +41,18 @@ public:
     // costmap_2d skips layers whose enabled_ stays false.
     enabled_ = params::getBool(nh, "enabled", true);
     current_ = true;
-    const std::string topic = params::getString(nh, "people_topic", "people");
+    std::string topic;
+    try
+    {
+      topic = params::getTopic(nh, "people_topic", "people");
+    }
+    catch (const std::invalid_argument& e)
+    {
+      ROS_FATAL("%s: %s; the social layer is DISABLED", name_.c_str(), e.what());
+      enabled_ = false;
+      current_ = false;
+      return;
+    }
     sub_ = nh.subscribe(topic, 5, &Costmap2DSocialLayer::onPeople, this);
   }
 
@@ -51,6 +62,11 @@ public:
     if (!enabled_ || !core_)
       return;
     core_->updateBounds(robot_x, robot_y, robot_yaw, min_x, min_y, max_x, max_y);
+    const std::size_t too_far = core_->droppedTooFar();
+    if (too_far > reported_too_far_)
+      ROS_WARN_THROTTLE(5.0, "%s: dropped implausible people farther than max_person_range from the robot (%zu in all)",
+                        name_.c_str(), too_far);
+    reported_too_far_ = too_far;
   }
 
   void updateCosts(costmap_2d::Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j) override
@@ -91,10 +107,14 @@ private:
     const core::PeopleUpdate u = core_->setPeople(toPersonStates(*msg, t), msg->header.stamp.toSec());
     if (u.skipped_non_finite > 0)
       ROS_WARN_THROTTLE(2.0, "%s: skipped %zu people with NaN/inf values", name_.c_str(), u.skipped_non_finite);
+    if (u.skipped_too_fast > 0)
+      ROS_WARN_THROTTLE(2.0, "%s: skipped %zu implausible people faster than max_person_speed", name_.c_str(),
+                        u.skipped_too_fast);
   }
 
   std::unique_ptr<core::SocialLayer> core_;
   ros::Subscriber sub_;
+  std::size_t reported_too_far_ = 0;
 };
 
 }  // namespace social_layer

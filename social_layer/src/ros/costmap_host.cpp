@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -151,12 +152,22 @@ void CostmapHost::loadParams()
   {
     requireParam(plugins.getType() == XmlRpc::XmlRpcValue::TypeArray, nh_, "plugins",
                  "must be a list of {name: ..., type: ...}");
+    std::map<std::string, int> names;  // layer name -> entry index
     for (int i = 0; i < plugins.size(); ++i)
     {
       requireParam(plugins[i].getType() == XmlRpc::XmlRpcValue::TypeStruct && plugins[i].hasMember("name") &&
-                       plugins[i].hasMember("type"),
-                   nh_, "plugins", "entry " + std::to_string(i) + " needs a name and a type");
-      known.insert(static_cast<std::string>(plugins[i]["name"]));
+                       plugins[i].hasMember("type") &&
+                       plugins[i]["name"].getType() == XmlRpc::XmlRpcValue::TypeString &&
+                       plugins[i]["type"].getType() == XmlRpc::XmlRpcValue::TypeString,
+                   nh_, "plugins", "entry " + std::to_string(i) + " needs a name and a type (strings)");
+      const std::string name = static_cast<std::string>(plugins[i]["name"]);
+      requireParam(!name.empty(), nh_, "plugins", "entry " + std::to_string(i) + " has an empty name");
+      // Two layers of one name would share one parameter namespace (and one dynamic_reconfigure server).
+      const auto dup = names.emplace(name, i);
+      requireParam(dup.second, nh_, "plugins",
+                   "has the layer name '" + name + "' twice (entries " + std::to_string(dup.first->second) + " and " +
+                       std::to_string(i) + "); every layer needs its own name");
+      known.insert(name);
     }
   }
   checkKeys(nh_, known, kIgnoredCostmap2dKeys);

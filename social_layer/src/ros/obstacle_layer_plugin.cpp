@@ -8,6 +8,7 @@
 #include <tf2/utils.h>
 
 #include "social_layer/core/obstacle_layer.h"
+#include "social_layer/core/problem_counter.h"
 #include "social_layer/ros/layer_plugin.h"
 #include "social_layer/ros/parameters.h"
 
@@ -81,7 +82,7 @@ protected:
       if (rate < 0.0)
         throw std::invalid_argument("parameter " + snh.resolveName("expected_update_rate") + " must be >= 0 s");
       expected_rate = std::max(expected_rate, rate);
-      const std::string topic = params::getString(snh, "topic", name);
+      const std::string topic = params::getTopic(snh, "topic", name);
       Source* raw = s.get();
       s->sub = context_.costmap_nh.subscribe<sensor_msgs::LaserScan>(
           topic, 5, [this, raw](const sensor_msgs::LaserScan::ConstPtr& m) { onScan(*raw, m); });
@@ -112,8 +113,10 @@ private:
   {
     if (scan->ranges.empty() || !std::isfinite(scan->angle_increment) || scan->angle_increment == 0.0)
     {
-      ROS_WARN_THROTTLE(5.0, "%s/%s: ignoring a scan with %zu ranges and angle_increment %f", name_.c_str(),
-                        s.name.c_str(), scan->ranges.size(), scan->angle_increment);
+      const auto r = problems_.count(s.name + "/bad_scan", wallNow());
+      if (r.due)
+        ROS_WARN("%s/%s: ignoring a scan with %zu ranges and angle_increment %f (%zu such scans)", name_.c_str(),
+                 s.name.c_str(), scan->ranges.size(), scan->angle_increment, r.total);
       return;
     }
     const std::string frame = s.sensor_frame.empty() ? scan->header.frame_id : s.sensor_frame;
@@ -125,8 +128,10 @@ private:
     }
     catch (const tf2::TransformException& e)
     {
-      ROS_WARN_THROTTLE(2.0, "%s/%s: dropping a scan: no transform %s -> %s at its stamp: %s", name_.c_str(),
-                        s.name.c_str(), frame.c_str(), context_.global_frame.c_str(), e.what());
+      const auto r = problems_.count(s.name + "/no_tf", wallNow());
+      if (r.due)
+        ROS_WARN("%s/%s: dropping a scan: no transform %s -> %s at its stamp: %s (%zu scans dropped)", name_.c_str(),
+                 s.name.c_str(), frame.c_str(), context_.global_frame.c_str(), e.what(), r.total);
       return;
     }
     core::ScanConversionStats stats;
@@ -138,13 +143,17 @@ private:
       obs.marking_points.clear();
     if (!s.clearing)
       obs.clearing_points.clear();
-    if (stats.nan > 0 && stats.valid == 0)
-      ROS_WARN_THROTTLE(5.0, "%s/%s: scan has no valid return (%zu NaN)", name_.c_str(), s.name.c_str(), stats.nan);
+    if (stats.nan > 0 && stats.valid == 0 && problems_.count(s.name + "/no_valid_return", wallNow()).due)
+      ROS_WARN("%s/%s: scan has no valid return (%zu NaN; %zu such scans)", name_.c_str(), s.name.c_str(), stats.nan,
+               problems_.total(s.name + "/no_valid_return"));
     core_->addObservation(obs, scan->header.stamp.toSec());
   }
 
+  static double wallNow() { return ros::WallTime::now().toSec(); }
+
   std::shared_ptr<core::ObstacleLayer> core_;
   std::vector<std::unique_ptr<Source>> sources_;
+  core::ProblemCounter problems_{ 5.0 };  // one throttle per source and problem kind
 };
 
 }  // namespace social_layer

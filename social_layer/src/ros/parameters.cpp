@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include <ros/names.h>
+
 namespace social_layer
 {
 namespace params
@@ -60,6 +62,18 @@ std::string getString(const ros::NodeHandle& nh, const std::string& key, const s
   if (v.getType() == XmlRpc::XmlRpcValue::TypeString)
     return static_cast<std::string>(v);
   throw std::invalid_argument("parameter " + fullName(nh, key) + " must be a string");
+}
+
+std::string getTopic(const ros::NodeHandle& nh, const std::string& key, const std::string& default_value)
+{
+  const std::string topic = getString(nh, key, default_value);
+  if (topic.empty())
+    throw std::invalid_argument("parameter " + fullName(nh, key) + " must not be empty (a topic name)");
+  std::string error;
+  if (!ros::names::validate(topic, error))
+    throw std::invalid_argument("parameter " + fullName(nh, key) + " is not a valid topic name ('" + topic +
+                                "'): " + error);
+  return topic;
 }
 
 void checkKeys(const ros::NodeHandle& nh, const std::set<std::string>& known, const std::set<std::string>& ignored)

@@ -43,6 +43,8 @@ core::SocialLayerParams loadSocialLayerParams(const ros::NodeHandle& nh)
   s.rear_ratio = getDouble(nh, "rear_ratio", s.rear_ratio);
   s.body_radius = getDouble(nh, "body_radius", s.body_radius);
   p.keep_time = getDouble(nh, "keep_time", p.keep_time);
+  p.max_person_range = getDouble(nh, "max_person_range", p.max_person_range);
+  p.max_person_speed = getDouble(nh, "max_person_speed", p.max_person_speed);
   try
   {
     p.validate();

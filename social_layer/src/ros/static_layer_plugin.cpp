@@ -41,7 +41,7 @@ protected:
       throw std::invalid_argument("parameter " + nh_.getNamespace() + "/" + e.what());
     }
     core_->setEnabled(params::getBool(nh_, "enabled", true));
-    const std::string topic = params::getString(nh_, "map_topic", "map");
+    const std::string topic = params::getTopic(nh_, "map_topic", "map");
     sub_ = context_.costmap_nh.subscribe(topic, 1, &StaticLayer::onMap, this);
     ROS_INFO("%s: waiting for the map on %s", name_.c_str(), context_.costmap_nh.resolveName(topic).c_str());
   }

@@ -44,6 +44,8 @@ TEST(ConfigDefaults, SocialLayerYamlMatchesCoreDefaults)
   const social_layer::core::SocialLayerParams d;
   const std::map<std::string, double> expected = {
     { "keep_time", d.keep_time },
+    { "max_person_range", d.max_person_range },
+    { "max_person_speed", d.max_person_speed },
     { "amplitude", d.personal_space.amplitude },
     { "cutoff", d.personal_space.cutoff },
     { "sigma_static", d.personal_space.sigma_static },

@@ -127,3 +127,65 @@ TEST(SocialLayer, ParameterChangeTakesEffect)
   bad.keep_time = 0.0;
   EXPECT_THROW(f.layer->setParams(bad), std::invalid_argument);
 }
+
+// Before the plausibility limits a 1e6 m/s person (sigma_h 2e6 m) painted every cell of the grid and a
+// person at 1e200 m stretched the update box over all of it.
+TEST(SocialLayer, ImplausiblyFastPeopleAreSkippedAndCounted)
+{
+  Fixture f;
+  const PeopleUpdate u = f.layer->setPeople(
+      { PersonState{ 1.0, 1.0, 1e6, 0.0 }, PersonState{ -1.0, -1.0, 0.0, -5.01 }, PersonState{ 0, 0, 0, 0 } }, f.now);
+  EXPECT_EQ(u.accepted, 1u);
+  EXPECT_EQ(u.skipped_too_fast, 2u);
+  f.lcm.updateMap(0, 0, 0);
+  EXPECT_EQ(f.at(0.0, 0.0), costs::LETHAL_OBSTACLE);
+  EXPECT_EQ(f.at(1.0, 1.0), 0) << "the 1e6 m/s person (or its egg) was drawn";
+  EXPECT_EQ(f.at(4.9, 2.0), 0);
+  EXPECT_EQ(f.at(-1.0, -1.0), 0);
+  // At the limit a person is still plausible (a runner).
+  EXPECT_EQ(f.layer->setPeople({ PersonState{ 0, 0, 4.9, 0 } }, f.now).accepted, 1u);
+}
+
+TEST(SocialLayer, ImplausiblyFarPeopleAreDroppedAtTheUpdateAndCounted)
+{
+  Fixture f;
+  f.layer->setPeople({ PersonState{ 1e200, 0.0, 0.0, 0.0 }, PersonState{ 0.0, -1e200, 0.0, 0.0 },
+                       PersonState{ 60.0, 0.0, 0.0, 0.0 }, PersonState{ 1.0, 1.0, 0.0, 0.0 } },
+                     f.now);
+  double min_x = 1e30, min_y = 1e30, max_x = -1e30, max_y = -1e30;
+  f.layer->updateBounds(0, 0, 0, &min_x, &min_y, &max_x, &max_y);
+  EXPECT_EQ(f.layer->droppedTooFar(), 3u);
+  EXPECT_GT(min_x, -1.0);
+  EXPECT_LT(max_x, 3.0) << "the box reaches a person beyond max_person_range";
+  EXPECT_GT(min_y, -1.0);
+  ASSERT_EQ(f.layer->people().size(), 1u);
+  EXPECT_EQ(f.layer->people()[0].x, 1.0);
+  // The range is from the robot: the same person 60 m away is kept when the robot is near it.
+  f.layer->setPeople({ PersonState{ 60.0, 0.0, 0.0, 0.0 } }, f.now);
+  min_x = min_y = 1e30;
+  max_x = max_y = -1e30;
+  f.layer->updateBounds(55.0, 0.0, 0, &min_x, &min_y, &max_x, &max_y);
+  EXPECT_EQ(f.layer->droppedTooFar(), 3u);
+  EXPECT_EQ(f.layer->people().size(), 1u);
+}
+
+TEST(SocialLayer, PlausibilityLimitsAreValidated)
+{
+  for (double bad : { 0.0, -1.0, double(INFINITY), std::nan("") })
+  {
+    SocialLayerParams p;
+    p.max_person_range = bad;
+    EXPECT_THROW(p.validate(), std::invalid_argument);
+    try
+    {
+      p.validate();
+    }
+    catch (const std::invalid_argument& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("max_person_range"), std::string::npos);
+    }
+    SocialLayerParams q;
+    q.max_person_speed = bad;
+    EXPECT_THROW(q.validate(), std::invalid_argument);
+  }
+}

@@ -10,6 +10,7 @@ import rostest
 from human_tracker.msg import People, Person
 from map_msgs.msg import OccupancyGridUpdate
 from nav_msgs.msg import OccupancyGrid
+from rosgraph_msgs.msg import Log
 
 AMPLITUDE, CUTOFF, SIGMA_STATIC = 252.0, 10.0, 0.5
 
@@ -29,6 +30,8 @@ class CostmapNodeTest(unittest.TestCase):
     def setUp(self):
         self.grid = None
         self.updates = 0
+        self.logs = []
+        rospy.Subscriber("/rosout", Log, self._on_log)
         rospy.Subscriber("/costmap/costmap", OccupancyGrid, self._on_grid)
         rospy.Subscriber("/costmap/costmap_updates", OccupancyGridUpdate, self._on_update)
         self.people_pub = rospy.Publisher("/people", People, queue_size=1)
@@ -45,6 +48,10 @@ class CostmapNodeTest(unittest.TestCase):
         data[40 * 120 + 110] = -1  # one unknown cell
         m.data = data
         self.map_pub.publish(m)
+
+    def _on_log(self, msg):
+        if msg.name == "/costmap":
+            self.logs.append((time.time(), msg.msg))
 
     def _on_grid(self, msg):
         msg.data = list(msg.data)
@@ -138,6 +145,47 @@ class CostmapNodeTest(unittest.TestCase):
                               capture_output=True, text=True, timeout=30)
         self.assertNotEqual(proc.returncode, 0)
         self.assertIn("resolution", proc.stdout + proc.stderr)
+        rospy.set_param("/bad_costmap/resolution", 0.05)
+        # An empty topic would resolve to the layer's namespace and subscribe to nothing useful.
+        rospy.set_param("/bad_costmap/social/people_topic", "")
+        self.assert_refused_naming("/bad_costmap/social/people_topic")
+        rospy.set_param("/bad_costmap/social/people_topic", "/people")
+        # Two layers of one name would share a parameter namespace.
+        rospy.set_param("/bad_costmap/plugins", [{"name": "social", "type": "social_layer::SocialLayer"},
+                                                 {"name": "social", "type": "social_layer::InflationLayer"}])
+        self.assert_refused_naming("/bad_costmap/plugins", "'social' twice")
+
+    def assert_refused_naming(self, *texts):
+        """costmap_node __name:=bad_costmap exits non-zero within 20 s and its output contains ``texts``."""
+        try:
+            proc = subprocess.run(["rosrun", "social_layer", "costmap_node", "__name:=bad_costmap"],
+                                  capture_output=True, text=True, timeout=20)
+        except subprocess.TimeoutExpired:
+            self.fail(f"costmap_node started (did not refuse) with {texts}")
+        self.assertNotEqual(proc.returncode, 0)
+        for t in texts:
+            self.assertIn(t, proc.stdout + proc.stderr)
+
+    def test_implausible_people_are_not_drawn_and_warned_per_kind(self):
+        standing = (1.025, 2.025, 0.0, 0.0)
+        self.assertTrue(self.wait_for(lambda: self.value_at(1.025, 2.025) == 100, [standing]),
+                        "standing person's body never became lethal")
+        self.logs.clear()
+        # 1e6 m/s: its egg (sigma_h 2e6 m) painted the whole grid; 1e200 m: the update box spanned it all.
+        fast, far = (3.0, 2.0, 1e6, 0.0), (1e200, 0.0, 0.0, 0.0)
+        end = time.time() + 3.0
+        while time.time() < end:
+            self.publish_people([standing, fast, far])
+            time.sleep(0.1)
+        self.assertEqual(self.value_at(1.025, 2.025), 100, "the plausible person was lost")
+        self.assertEqual(self.value_at(3.0, 3.0), 0, "the 1e6 m/s person painted the costmap")
+        self.assertEqual(self.value_at(5.5, 1.0), 0, "the 1e6 m/s person painted the costmap")
+        fast_warn = [t for t, m in self.logs if "faster than max_person_speed" in m]
+        far_warn = [t for t, m in self.logs if "farther than max_person_range" in m]
+        self.assertTrue(fast_warn, f"no warning for the too-fast person: {self.logs[-5:]}")
+        self.assertTrue(far_warn, f"no warning for the too-far person (hidden by the other?): {self.logs[-5:]}")
+        self.assertLessEqual(len(fast_warn), 1, "the per-kind warning is not throttled")
+        self.assertTrue(self.wait_for(lambda: self.value_at(1.025, 2.025) == 0, []))
 
 
 if __name__ == "__main__":

@@ -27,8 +27,9 @@ from human_tracker.core.params import ParameterError, from_mapping, require
 
 #: costmap_2d's lethal cost, written inside a person's body radius.
 LETHAL_COST = 254
-#: Keys of config/social_layer.yaml that configure the layer's ROS glue, not the cost model.
-LAYER_ONLY_KEYS = ("enabled", "people_topic", "keep_time")
+#: Keys of config/social_layer.yaml that configure the layer's ROS glue (input handling and plausibility
+#: limits), not the cost model.
+LAYER_ONLY_KEYS = ("enabled", "people_topic", "keep_time", "max_person_range", "max_person_speed")
 
 
 @dataclass(frozen=True)

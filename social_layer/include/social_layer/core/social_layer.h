@@ -1,6 +1,8 @@
 // The social layer (ROS-free): the people currently known, in the costmap frame, rendered as personal
 // space. People older than keep_time are dropped; an empty set clears the layer; the previous cycle's
-// box is merged into the bounds so cells a person has left are repainted (no ghosts).
+// box is merged into the bounds so cells a person has left are repainted (no ghosts). Implausible people
+// are never drawn: faster than max_person_speed (refused by setPeople) or farther than max_person_range
+// from the robot (dropped by updateBounds, where the robot pose is known); both are counted.
 #pragma once
 
 #include <functional>
@@ -19,6 +21,8 @@ struct SocialLayerParams
 {
   PersonalSpaceParams personal_space;
   double keep_time = 1.0;  // s, people whose stamp is older are dropped, > 0
+  double max_person_range = 50.0;  // m, people farther from the robot are implausible (not drawn), > 0
+  double max_person_speed = 5.0;  // m/s, faster people are implausible (not drawn), > 0
   //! @throws std::invalid_argument naming the parameter.
   void validate() const;
 };
@@ -28,6 +32,7 @@ struct PeopleUpdate
 {
   std::size_t accepted = 0;
   std::size_t skipped_non_finite = 0;  // NaN/inf position or velocity: skipped
+  std::size_t skipped_too_fast = 0;  // speed above max_person_speed: skipped
 };
 
 class SocialLayer : public Layer
@@ -52,6 +57,8 @@ public:
   std::vector<PersonState> people() const;
   //! Why the people were last dropped ("" when they were not): stale stamp or clock jump.
   std::string lastExpiryReason() const;
+  //! People dropped so far (since construction) for being farther than max_person_range from the robot.
+  std::size_t droppedTooFar() const;
 
   // Same personal-space rendering for any grid (used by the costmap_2d adapter on its master grid).
   void renderInto(GridView& grid, const CellWindow& window) const;
@@ -68,6 +75,7 @@ private:
   bool have_people_ = false;
   Bounds last_bounds_;
   std::string expiry_reason_;
+  std::size_t dropped_too_far_ = 0;
 };
 
 }  // namespace core

@@ -16,6 +16,9 @@ double getDouble(const ros::NodeHandle& nh, const std::string& key, double defau
 int getInt(const ros::NodeHandle& nh, const std::string& key, int default_value);
 bool getBool(const ros::NodeHandle& nh, const std::string& key, bool default_value);
 std::string getString(const ros::NodeHandle& nh, const std::string& key, const std::string& default_value);
+//! A topic name: an empty string or an invalid graph resource name is refused (an empty topic would
+//! resolve to the namespace itself, silently subscribing to the wrong topic).
+std::string getTopic(const ros::NodeHandle& nh, const std::string& key, const std::string& default_value);
 
 //! Keys directly under nh's namespace that are neither in `known` nor in `ignored` are refused
 //! (std::invalid_argument naming them); keys in `ignored` (costmap_2d parameters this host does not
