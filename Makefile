@@ -20,6 +20,8 @@ GUI ?= 0
 export PATH := $(VENV)/bin:/usr/bin:/bin:$(PATH)
 export ROS_HOME := $(BUILD)/ros_home
 export ROS_LOG_DIR := $(BUILD)/ros_home/log
+# ROS 1 on loopback unless the user set ROS_IP / ROS_HOSTNAME or a remote ROS_MASTER_URI: every target
+# that starts ROS nodes sources tools/ros_env.sh (directly or through tools/run_*.sh).
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 APT_PACKAGES := $(shell grep -v '^\s*\#' tools/apt-packages.txt | grep -v '^\s*$$')
 APT_GUI_PACKAGES := $(shell grep -v '^\s*\#' tools/apt-packages-gui.txt | grep -v '^\s*$$')
@@ -92,14 +94,14 @@ bench: build
 # 30-minute crowd run (not part of `make test`): node liveness, memory growth, deadline misses.
 SOAK_MINUTES ?= 30
 soak: build
-	@set +u; source $(DEVEL)/setup.bash; set -u; rosrun social_eval soak --minutes $(SOAK_MINUTES)
+	@set +u; source $(DEVEL)/setup.bash; set -u; source tools/ros_env.sh; rosrun social_eval soak --minutes $(SOAK_MINUTES)
 
 # Generated scenario suite (not part of `make test`, which runs the 4-episode smoke suite): per category
 # success with 95 % CIs, collisions, medians and ratios to the ablation; out/suite_<SUITE>/suite.md.
 SUITE ?= full
 SUITE_JOBS ?= 3
 suite: build
-	@set +u; source $(DEVEL)/setup.bash; set -u; rosrun social_eval run_scenarios \
+	@set +u; source $(DEVEL)/setup.bash; set -u; source tools/ros_env.sh; rosrun social_eval run_scenarios \
 	  --suite social_eval/suites/$(SUITE).yaml --jobs $(SUITE_JOBS) --out out/suite_$(SUITE)
 
 clean:

@@ -1,4 +1,8 @@
 <launch>
+  <!-- Nodes on loopback unless the user set ROS_IP (a set ROS_HOSTNAME wins over ROS_IP anyway): ROS 1 has
+       no authentication (README, "Security"). The master roslaunch starts follows the caller's own
+       environment (`make demo` / `make test` set ROS_IP=127.0.0.1 through tools/ros_env.sh). -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- make demo (foundation): costmap_node with a static map and the social layer; the demo script
        publishes a room map and two people and writes a PNG. rviz:=true opens the live view. -->
   <arg name="rviz" default="false"/>

@@ -10,6 +10,10 @@
      The simulator starts (through social_eval's start_gate) only once the nodes in `start_after` are
      registered, so a scenario's timing does not depend on how long the others take to load. -->
 <launch>
+  <!-- Nodes on loopback unless the user set ROS_IP (a set ROS_HOSTNAME wins over ROS_IP anyway): ROS 1 has
+       no authentication (README, "Security"). The master roslaunch starts follows the caller's own
+       environment (`make demo` / `make test` set ROS_IP=127.0.0.1 through tools/ros_env.sh). -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <arg name="scenario" default="$(find social_sim)/worlds/corridor_standing_person.yaml" doc="scenario YAML"/>
   <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0 = as fast as possible"/>
   <arg name="seed" default="-1" doc="random seed; -1 = the scenario's"/>

@@ -2,6 +2,10 @@
      roslaunch launch/social_sim.launch scenario:=$(rospack find social_sim)/worlds/crowd_hall.yaml rviz:=true
      Everything that listens must use simulated time: /use_sim_time is set here. -->
 <launch>
+  <!-- Nodes on loopback unless the user set ROS_IP (a set ROS_HOSTNAME wins over ROS_IP anyway): ROS 1 has
+       no authentication (README, "Security"). The master roslaunch starts follows the caller's own
+       environment (`make demo` / `make test` set ROS_IP=127.0.0.1 through tools/ros_env.sh). -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <arg name="scenario" default="$(find social_sim)/worlds/corridor_standing_person.yaml"
        doc="scenario YAML (see social_sim/worlds)"/>
   <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0 = as fast as possible"/>

@@ -6,6 +6,8 @@ ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${BUILD:-$ROOT/build}"
 DEVEL="${DEVEL:-$ROOT/devel}"
 set +u; source "$DEVEL/setup.bash"; set -u
+# shellcheck source=ros_env.sh
+source "$ROOT/tools/ros_env.sh"  # loopback unless ROS_IP / ROS_HOSTNAME / a remote master is set
 export PATH="$ROOT/.venv/bin:/usr/bin:$PATH" MPLBACKEND=Agg
 cd "$ROOT"
 for exe in "$DEVEL"/lib/*/bench_*; do

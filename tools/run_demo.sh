@@ -8,6 +8,8 @@ ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${BUILD:-$ROOT/build}"
 DEVEL="${DEVEL:-$ROOT/devel}"
 set +u; source "$DEVEL/setup.bash"; set -u
+# shellcheck source=ros_env.sh
+source "$ROOT/tools/ros_env.sh"  # loopback unless ROS_IP / ROS_HOSTNAME / a remote master is set
 export PATH="$ROOT/.venv/bin:/usr/bin:$PATH" ROS_HOME="$BUILD/ros_home" MPLBACKEND=Agg
 mkdir -p "$ROOT/out"
 if [ "${DEMO:-scenarios}" = "costmap" ]; then

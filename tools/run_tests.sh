@@ -11,6 +11,8 @@ RESULTS="$BUILD/test_results"
 cd "$ROOT"
 # shellcheck disable=SC1091
 set +u; source "$DEVEL/setup.bash"; set -u
+# shellcheck source=ros_env.sh
+source "$ROOT/tools/ros_env.sh"  # loopback unless ROS_IP / ROS_HOSTNAME / a remote master is set
 export PATH="$ROOT/.venv/bin:/usr/bin:$PATH"
 export ROS_HOME="$BUILD/ros_home" ROS_LOG_DIR="$BUILD/ros_home/log"
 export MPLBACKEND=Agg

@@ -91,9 +91,13 @@ def release_port(port: int) -> None:
 
 
 def episode_env(port: int, ros_home: Path) -> Dict[str, str]:
-    """Environment of an episode's roslaunch: its own master URI and ROS_HOME (logs)."""
+    """Environment of an episode's roslaunch: its own master URI and ROS_HOME (logs), and the loopback
+    interface (ROS_IP=127.0.0.1) unless the user set ROS_IP or ROS_HOSTNAME: the episode's master is on
+    localhost, and ROS 1 has no authentication."""
     env = dict(os.environ)
     env["ROS_MASTER_URI"] = f"http://localhost:{port}"
+    if not env.get("ROS_IP") and not env.get("ROS_HOSTNAME"):
+        env["ROS_IP"] = "127.0.0.1"
     env["ROS_HOME"] = str(ros_home)
     env["ROS_LOG_DIR"] = str(ros_home / "log")
     env.pop("ROS_NAMESPACE", None)
