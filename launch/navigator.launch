@@ -10,8 +10,9 @@
   <arg name="people_topic" default="people" doc="human_tracker/People for the DWA's people prediction"/>
   <arg name="launch_prefix" default="$(optenv NAVIGATOR_LAUNCH_PREFIX)"
        doc="e.g. 'gdb -batch -ex run -ex bt --args' (or env NAVIGATOR_LAUNCH_PREFIX) to debug a crash"/>
+  <arg name="machine" default="" doc="roslaunch machine to run on (declared by the includer); empty: local"/>
   <node pkg="dwa_social" type="navigator" name="navigator" output="screen" required="true"
-        launch-prefix="$(arg launch_prefix)">
+        launch-prefix="$(arg launch_prefix)" machine="$(arg machine)">
     <rosparam command="load" file="$(arg config)"/>
     <param name="people_topic" value="$(arg people_topic)"/>
     <remap from="odom" to="$(arg odom_topic)"/>

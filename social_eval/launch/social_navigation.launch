@@ -9,9 +9,11 @@
   <arg name="scan_topic" default="scan" doc="LaserScan of the navigator's scan watchdog"/>
   <arg name="markers" default="false" doc="publish personal-space contours on /personal_space_markers/markers"/>
   <arg name="config_dir" default="$(dirname)/../../config"/>
+  <arg name="machine" default="" doc="roslaunch machine of the navigator and the markers (declared by the includer)"/>
 
   <include file="$(arg config_dir)/../launch/navigator.launch">
     <arg name="scan_topic" value="$(arg scan_topic)"/>
+    <arg name="machine" value="$(arg machine)"/>
   </include>
   <!-- After the navigator's own YAML, so these win: the same personal-space model in both costmaps. -->
   <rosparam command="load" file="$(arg config_dir)/social_layer.yaml" ns="/navigator/global_costmap/social_layer"/>
@@ -24,7 +26,8 @@
   <param name="/navigator/global_costmap/social_layer/people_topic" value="$(arg people_topic)"/>
   <param name="/navigator/local_costmap/social_layer/people_topic" value="$(arg people_topic)"/>
 
-  <node if="$(arg markers)" pkg="social_eval" type="personal_space_markers" name="personal_space_markers">
+  <node if="$(arg markers)" pkg="social_eval" type="personal_space_markers" name="personal_space_markers"
+        machine="$(arg machine)">
     <param name="social_layer_config" value="$(arg config_dir)/social_layer.yaml"/>
     <param name="eval_config" value="$(arg config_dir)/social_eval.yaml"/>
     <remap from="people" to="$(arg people_topic)"/>
