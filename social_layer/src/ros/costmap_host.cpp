@@ -236,8 +236,10 @@ bool CostmapHost::getRobotPose(geometry_msgs::PoseStamped& pose) const
   }
   catch (const tf2::TransformException& e)
   {
-    ROS_WARN_THROTTLE(2.0, "%s: waiting for the transform %s -> %s: %s", name_.c_str(), params_.global_frame.c_str(),
-                      params_.robot_base_frame.c_str(), e.what());
+    // Throttled per host and kind: the navigator's two hosts must not hide each other's warnings.
+    if (problems_.count("no_transform", ros::WallTime::now().toSec()).due)
+      ROS_WARN("%s: waiting for the transform %s -> %s: %s", name_.c_str(), params_.global_frame.c_str(),
+               params_.robot_base_frame.c_str(), e.what());
     return false;
   }
   // A zero stamp is a static transform (/tf_static, e.g. a fixed map -> base_link or robot_state_publisher's
@@ -245,9 +247,11 @@ bool CostmapHost::getRobotPose(geometry_msgs::PoseStamped& pose) const
   const double age = t.header.stamp.isZero() ? 0.0 : (ros::Time::now() - t.header.stamp).toSec();
   if (age > params_.transform_tolerance)
   {
-    ROS_WARN_THROTTLE(2.0, "%s: the transform %s -> %s is %.2f s old (transform_tolerance %.2f s)", name_.c_str(),
-                      params_.global_frame.c_str(), params_.robot_base_frame.c_str(), age,
-                      params_.transform_tolerance);
+    const auto r = problems_.count("old_transform", ros::WallTime::now().toSec());
+    if (r.due)
+      ROS_WARN("%s: the transform %s -> %s is %.2f s old (transform_tolerance %.2f s; %zu such lookups)", name_.c_str(),
+               params_.global_frame.c_str(), params_.robot_base_frame.c_str(), age, params_.transform_tolerance,
+               r.total);
     return false;
   }
   pose.header = t.header;

@@ -19,6 +19,7 @@
 #include <tf2_ros/buffer.h>
 
 #include "social_layer/core/layered_costmap.h"
+#include "social_layer/core/problem_counter.h"
 #include "social_layer/ros/layer_plugin.h"
 
 namespace social_layer
@@ -100,6 +101,7 @@ private:
   double published_origin_x_ = 0.0, published_origin_y_ = 0.0;
   unsigned published_size_x_ = 0, published_size_y_ = 0;
   geometry_msgs::PoseStamped last_pose_;
+  mutable core::ProblemCounter problems_{ 2.0 };  // one throttle per warning kind of this host
 };
 
 }  // namespace social_layer
