@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -151,12 +152,22 @@ void CostmapHost::loadParams()
   {
     requireParam(plugins.getType() == XmlRpc::XmlRpcValue::TypeArray, nh_, "plugins",
                  "must be a list of {name: ..., type: ...}");
+    std::map<std::string, int> names;  // layer name -> entry index
     for (int i = 0; i < plugins.size(); ++i)
     {
       requireParam(plugins[i].getType() == XmlRpc::XmlRpcValue::TypeStruct && plugins[i].hasMember("name") &&
-                       plugins[i].hasMember("type"),
-                   nh_, "plugins", "entry " + std::to_string(i) + " needs a name and a type");
-      known.insert(static_cast<std::string>(plugins[i]["name"]));
+                       plugins[i].hasMember("type") &&
+                       plugins[i]["name"].getType() == XmlRpc::XmlRpcValue::TypeString &&
+                       plugins[i]["type"].getType() == XmlRpc::XmlRpcValue::TypeString,
+                   nh_, "plugins", "entry " + std::to_string(i) + " needs a name and a type (strings)");
+      const std::string name = static_cast<std::string>(plugins[i]["name"]);
+      requireParam(!name.empty(), nh_, "plugins", "entry " + std::to_string(i) + " has an empty name");
+      // Two layers of one name would share one parameter namespace (and one dynamic_reconfigure server).
+      const auto dup = names.emplace(name, i);
+      requireParam(dup.second, nh_, "plugins",
+                   "has the layer name '" + name + "' twice (entries " + std::to_string(dup.first->second) + " and " +
+                       std::to_string(i) + "); every layer needs its own name");
+      known.insert(name);
     }
   }
   checkKeys(nh_, known, kIgnoredCostmap2dKeys);
@@ -225,16 +236,22 @@ bool CostmapHost::getRobotPose(geometry_msgs::PoseStamped& pose) const
   }
   catch (const tf2::TransformException& e)
   {
-    ROS_WARN_THROTTLE(2.0, "%s: waiting for the transform %s -> %s: %s", name_.c_str(), params_.global_frame.c_str(),
-                      params_.robot_base_frame.c_str(), e.what());
+    // Throttled per host and kind: the navigator's two hosts must not hide each other's warnings.
+    if (problems_.count("no_transform", ros::WallTime::now().toSec()).due)
+      ROS_WARN("%s: waiting for the transform %s -> %s: %s", name_.c_str(), params_.global_frame.c_str(),
+               params_.robot_base_frame.c_str(), e.what());
     return false;
   }
-  const double age = (ros::Time::now() - t.header.stamp).toSec();
+  // A zero stamp is a static transform (/tf_static, e.g. a fixed map -> base_link or robot_state_publisher's
+  // fixed joints): valid at every time, so no age check, as costmap_2d's Costmap2DROS::getRobotPose.
+  const double age = t.header.stamp.isZero() ? 0.0 : (ros::Time::now() - t.header.stamp).toSec();
   if (age > params_.transform_tolerance)
   {
-    ROS_WARN_THROTTLE(2.0, "%s: the transform %s -> %s is %.2f s old (transform_tolerance %.2f s)", name_.c_str(),
-                      params_.global_frame.c_str(), params_.robot_base_frame.c_str(), age,
-                      params_.transform_tolerance);
+    const auto r = problems_.count("old_transform", ros::WallTime::now().toSec());
+    if (r.due)
+      ROS_WARN("%s: the transform %s -> %s is %.2f s old (transform_tolerance %.2f s; %zu such lookups)", name_.c_str(),
+               params_.global_frame.c_str(), params_.robot_base_frame.c_str(), age, params_.transform_tolerance,
+               r.total);
     return false;
   }
   pose.header = t.header;

@@ -19,6 +19,7 @@
 #include <tf2_ros/buffer.h>
 
 #include "social_layer/core/layered_costmap.h"
+#include "social_layer/core/problem_counter.h"
 #include "social_layer/ros/layer_plugin.h"
 
 namespace social_layer
@@ -27,7 +28,7 @@ struct CostmapHostParams
 {
   std::string global_frame = "map";
   std::string robot_base_frame = "base_link";
-  double transform_tolerance = 0.3;  // s, maximum age of the robot pose
+  double transform_tolerance = 0.3;  // s, maximum age of the robot pose (not checked for a static, zero-stamp one)
   double update_frequency = 5.0;  // Hz, 0 = the owner calls updateOnce()
   double publish_frequency = 0.0;  // Hz, 0 = do not publish the grid
   double width = 10.0;  // m
@@ -53,7 +54,8 @@ public:
 
   void start();  // update and publish timers
   void stop();
-  //! Robot pose from TF + one layered update. False (and a throttled warning) when TF is missing.
+  //! Robot pose from TF + one layered update. False (and a throttled warning) when TF is missing or older
+  //! than transform_tolerance; a zero-stamp (static) transform has no age, as in Costmap2DROS.
   bool updateOnce();
   void publishOnce();
 
@@ -99,6 +101,7 @@ private:
   double published_origin_x_ = 0.0, published_origin_y_ = 0.0;
   unsigned published_size_x_ = 0, published_size_y_ = 0;
   geometry_msgs::PoseStamped last_pose_;
+  mutable core::ProblemCounter problems_{ 2.0 };  // one throttle per warning kind of this host
 };
 
 }  // namespace social_layer
