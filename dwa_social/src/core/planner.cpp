@@ -449,7 +449,12 @@ int Planner::evaluateWindow(const Pose2& robot, const VelocityWindow& win)
         table_.reject(i, Rejection{ "footprint", collisionReason(st.collision_cost), st.collision_distance });
         continue;
       }
-      const Admissibility adm = checkAdmissible(vs, ws, distanceToCollision(traj, st), params_.limits);
+      // V_a: the command runs for a control period before the next cycle can brake, so the free distance
+      // left for braking is the distance to the collision minus |v| x control_period.
+      double free_distance = distanceToCollision(traj, st);
+      if (std::isfinite(free_distance))
+        free_distance -= std::fabs(vs) * params_.control_period;
+      const Admissibility adm = checkAdmissible(vs, ws, free_distance, params_.limits);
       if (!adm.admissible)
       {
         table_.reject(i, Rejection{ "admissible_velocities", adm.reason, adm.max_v });

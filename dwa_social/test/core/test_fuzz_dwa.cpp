@@ -197,14 +197,14 @@ TEST(FuzzDwa, ChosenTrajectoryStopsBeforeObstacles)
   EXPECT_GT(checkChosenTrajectories(12103, 150, 1.0, 3.0), 50) << "too few cases reached the property";
 }
 
-// KNOWN DEFECT (planner.cpp, left to the planner's owner): when the horizon is shorter than the distance
-// the robot needs (sim_time < control_period + v / (2 decel_lim_x), e.g. sim_time 0.2 s at 0.8 m/s),
-// Planner::distanceToCollision finds the collision past the horizon at s, but checkAdmissible(v, w, s)
-// compares it with the braking distance v^2 / (2 decel) only, without the v * control_period travelled
-// before braking starts, so a trajectory whose braking arc enters the inscribed band is admissible
-// (seed 12103, iteration 149 with the range below: cost 253 at 0.51 m, 0.57 m needed). The defaults
-// (sim_time 1.7 s) never reach it. Enable when checkAdmissible gets dist - |v| control_period.
-TEST(FuzzDwa, DISABLED_ChosenTrajectoryStopsBeforeObstaclesWithAShortHorizon)
+// Was a defect (found by this test): with a horizon shorter than the distance the robot needs
+// (sim_time < control_period + v / (2 decel_lim_x), e.g. sim_time 0.2 s at 0.8 m/s),
+// Planner::distanceToCollision finds the collision past the horizon at s, but the admissibility
+// compared s with the braking distance v^2 / (2 decel) only, without the v * control_period travelled
+// before braking starts, so a trajectory whose braking arc enters the inscribed band was admissible
+// (seed 12103, iteration 149 with the range below: cost 253 at 0.51 m, 0.57 m needed). The planner now
+// hands checkAdmissible dist - |v| control_period.
+TEST(FuzzDwa, ChosenTrajectoryStopsBeforeObstaclesWithAShortHorizon)
 {
   EXPECT_GT(checkChosenTrajectories(12103, 1500, 0.15, 0.6), 300);
 }
