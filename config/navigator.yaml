@@ -27,6 +27,12 @@ people_topic: people
 # People whose message stamp is older than this (or in the future by more) are not predicted. s, > 0,
 # default 1.0.
 people_timeout: 1.0
+# People watchdog: once a People message has arrived on people_topic, none for this long stops the robot
+# (zero cmd_vel, "navigator: watchdog"), as stale odom or scan do: the tracker died or hangs and the robot
+# would drive blind to people. human_tracker's fusion publishes at >= min_publish_rate_hz (5 Hz) also
+# when it sees nobody. Before the first message nothing is checked (a navigator without a tracker). s,
+# >= 0 (0 = off), default 0.5.
+people_watchdog_timeout: 0.5
 # Replanning hysteresis: a new global plan replaces the followed one only when it saves more than this
 # fraction of what the followed plan's remaining cost (on the same costmap) exceeds the straight-line
 # distance robot -> goal (no plan can cost less), or when the followed one is blocked; the robot does

@@ -203,6 +203,8 @@ void Navigator::peopleCallback(const human_tracker::People::ConstPtr& msg)
   std::lock_guard<std::mutex> lock(state_mutex_);
   people_ = std::move(people);
   people_stamp_ = stamp;
+  people_received_ = ros::Time::now();
+  have_people_ = true;
 }
 
 std::vector<core::PredictedPerson> Navigator::peopleAt(const ros::Time& now) const
@@ -236,7 +238,7 @@ void Navigator::simpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg)
 std::string Navigator::staleReason(const ros::Time& now) const
 {
   std::lock_guard<std::mutex> lock(state_mutex_);
-  char buf[160];
+  char buf[256];
   if (!have_odom_)
     return "no odom received on '" + odom_sub_.getTopic() + "'";
   const double odom_age = (now - odom_stamp_).toSec();
@@ -253,6 +255,17 @@ std::string Navigator::staleReason(const ros::Time& now) const
     if (scan_age > params_.scan_timeout || scan_age < -params_.scan_timeout)
     {
       std::snprintf(buf, sizeof(buf), "scan is %.2f s old (scan_timeout %.2f s)", scan_age, params_.scan_timeout);
+      return buf;
+    }
+  }
+  // People: once the tracker has been heard from, its silence means the robot would drive blind to people.
+  if (params_.people_watchdog_timeout > 0.0 && have_people_)
+  {
+    const double silent = (now - people_received_).toSec();
+    if (silent > params_.people_watchdog_timeout || silent < -params_.people_watchdog_timeout)
+    {
+      std::snprintf(buf, sizeof(buf), "no people on '%s' for %.2f s (people_watchdog_timeout %.2f s)",
+                    people_sub_.getTopic().c_str(), silent, params_.people_watchdog_timeout);
       return buf;
     }
   }

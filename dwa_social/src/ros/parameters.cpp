@@ -1,3 +1,4 @@
+#include <cmath>
 #include "dwa_social/ros/parameters.h"
 
 #include "dwa_social/core/replan_policy.h"
@@ -125,6 +126,8 @@ void NavigatorParams::validate() const
   requireParam(controller_patience > 0.0, "controller_patience", controller_patience, "> 0 (s)");
   requireParam(planner_patience > 0.0, "planner_patience", planner_patience, "> 0 (s)");
   requireParam(people_timeout > 0.0, "people_timeout", people_timeout, "> 0 (s)");
+  requireParam(people_watchdog_timeout >= 0.0 && std::isfinite(people_watchdog_timeout), "people_watchdog_timeout",
+               people_watchdog_timeout, ">= 0 (s, 0 = off)");
   core::ReplanPolicy{ replan_hysteresis }.validate();
   requireParam(blocked_goal_radius >= 0.0, "blocked_goal_radius", blocked_goal_radius, ">= 0 (m)");
   requireParam(people_blocked_patience > 0.0, "people_blocked_patience", people_blocked_patience, "> 0 (s)");
@@ -137,7 +140,7 @@ NavigatorParams loadNavigatorParams(const ros::NodeHandle& nh)
   sp::checkKeys(nh,
                 { "controller_frequency", "planner_frequency", "odom_timeout", "scan_timeout", "costmap_timeout",
                   "controller_patience", "planner_patience", "publish_candidates", "global_costmap", "local_costmap",
-                  "DWASocialPlannerROS", "global_planner", "people_topic", "people_timeout", "replan_hysteresis",
+                  "DWASocialPlannerROS", "global_planner", "people_topic", "people_timeout", "people_watchdog_timeout", "replan_hysteresis",
                   "blocked_goal_radius", "people_blocked_patience" },
                 {});
   NavigatorParams p;
@@ -151,6 +154,7 @@ NavigatorParams loadNavigatorParams(const ros::NodeHandle& nh)
   p.publish_candidates = sp::getBool(nh, "publish_candidates", p.publish_candidates);
   p.people_topic = sp::getString(nh, "people_topic", p.people_topic);
   p.people_timeout = sp::getDouble(nh, "people_timeout", p.people_timeout);
+  p.people_watchdog_timeout = sp::getDouble(nh, "people_watchdog_timeout", p.people_watchdog_timeout);
   p.replan_hysteresis = sp::getDouble(nh, "replan_hysteresis", p.replan_hysteresis);
   p.blocked_goal_radius = sp::getDouble(nh, "blocked_goal_radius", p.blocked_goal_radius);
   p.people_blocked_patience = sp::getDouble(nh, "people_blocked_patience", p.people_blocked_patience);

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """rostest: the navigator drives the fake robot to a goal through the move_base action (publishing
 ~cmd_latency, scan stamp -> cmd_vel, for its commands), its watchdog stops the robot when odom stops, and
-a person standing on the goal makes it wait (not abort after planner_patience) until the person leaves."""
+a person standing on the goal makes it wait (not abort after planner_patience) until the person leaves;
+when the people stop coming (the tracker fell silent) it stops, and drives on when they come back."""
 import argparse
 import math
 import sys
@@ -35,7 +36,7 @@ def make_goal(x: float, y: float, yaw: float) -> MoveBaseGoal:
 
 
 class NavigatorTest(unittest.TestCase):
-    """Both tests share one navigator and fake robot (run in name order)."""
+    """The tests share one navigator and fake robot (run in name order)."""
 
     @classmethod
     def setUpClass(cls) -> None:
@@ -141,9 +142,39 @@ class NavigatorTest(unittest.TestCase):
         with self.lock:
             x, y, _ = self.pose
         self.assertGreater(math.hypot(x - goal[0], y - goal[1]), 0.25 + 0.2, "drove into the person on the goal")
-        self.publish_people([], 1.0)  # the person has left
-        finished = self.client.wait_for_result(rospy.Duration(40.0))
+        # the person has left; the tracker goes on publishing (nobody) as the fusion node does at >= 5 Hz
+        deadline = time.time() + 40.0
+        finished = False
+        while not finished and time.time() < deadline:
+            self.publish_people([], 0.5)
+            finished = self.client.get_state() not in (GoalStatus.ACTIVE, GoalStatus.PENDING)
         self.assertTrue(finished, "no result within 40 s after the person left")
+        self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
+
+
+    def test_d_people_watchdog_stops_the_robot_when_the_tracker_falls_silent(self) -> None:
+        # People (nobody) flow at 10 Hz while the robot drives; then they stop: within
+        # people_watchdog_timeout (0.5 s) + a control period the commands are zero; when they resume the
+        # robot drives on to the goal.
+        self.client.send_goal(make_goal(1.0, 4.5, 0.0))
+        deadline = time.time() + 15.0
+        moving = False
+        while time.time() < deadline and not moving:
+            self.publish_people([], 0.2)
+            with self.lock:
+                moving = any(abs(v) > 0.05 for (_, v, _) in self.cmds[-5:])
+        self.assertTrue(moving, "the robot never started towards the goal")
+        silent_from = time.time()
+        time.sleep(1.5)
+        with self.lock:
+            late = [(t, v, w) for (t, v, w) in self.cmds if t > silent_from + 0.5 + 0.3]
+        self.assertGreater(len(late), 3, "navigator stopped publishing cmd_vel instead of commanding zero")
+        self.assertTrue(all(v == 0.0 and w == 0.0 for (_, v, w) in late), f"driving blind to people: {late[:5]}")
+        deadline = time.time() + 40.0
+        finished = False
+        while not finished and time.time() < deadline:
+            self.publish_people([], 0.5)
+            finished = self.client.get_state() not in (GoalStatus.ACTIVE, GoalStatus.PENDING)
         self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
 
 

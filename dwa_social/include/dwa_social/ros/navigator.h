@@ -99,6 +99,8 @@ private:
   bool have_odom_ = false, have_scan_ = false;
   std::vector<social_layer::core::PersonState> people_;  // local costmap frame, at people_stamp_
   ros::Time people_stamp_;
+  ros::Time people_received_;  // ROS time the last People message was taken (the watchdog)
+  bool have_people_ = false;
 
   geometry_msgs::PoseStamped goal_global_;
   core::Path2 global_path_;  // global frame

@@ -46,6 +46,8 @@ struct NavigatorParams
   bool publish_candidates = true;  // publish ~candidate_trajectories (markers)
   std::string people_topic = "people";  // human_tracker/People for the DWA's people prediction
   double people_timeout = 1.0;  // s, people older than this are not predicted, > 0
+  //! s, once a People message has arrived, none for this long stops the robot (watchdog); 0 = off, >= 0
+  double people_watchdog_timeout = 0.5;
   double replan_hysteresis = 0.5;  // fraction of the followed plan's excess cost a new plan must save, [0, 1)
   double blocked_goal_radius = 0.8;  // m, a tracked person this close to the goal blocks it (wait, not abort), >= 0
   double people_blocked_patience = 60.0;  // s the robot waits while people block the goal or the route, > 0
