@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "cost_blob.h"
 #include "dwa_social/core/global_planner.h"
 #include "dwa_social/core/path_shortcut.h"
 #include "social_layer/core/cost_values.h"
@@ -77,14 +78,7 @@ TEST(PathShortcut, NeverCutsThroughALethalCornerNorPaysMoreThanTheGridPath)
     for (unsigned j = 0; j < 70; ++j)
       m.setCost(i, j, social_layer::costs::LETHAL_OBSTACLE);
   // a personal space-like cost blob above the wall's end
-  for (unsigned i = 0; i < 100; ++i)
-    for (unsigned j = 0; j < 100; ++j)
-    {
-      const double dx = (i + 0.5) * 0.05 - 2.1, dy = (j + 0.5) * 0.05 - 4.0;
-      const double c = 200.0 * std::exp(-(dx * dx + dy * dy) / (2.0 * 0.16));
-      if (c >= 10.0 && m.getCost(i, j) == 0)
-        m.setCost(i, j, static_cast<std::uint8_t>(c));
-    }
+  test::paintGaussian(m, 2.1, 4.0, 200.0, 0.4);
   GlobalPlanner grid_only(params(false)), shortcut(params(true));
   const GlobalPlan a = grid_only.makePlan(m.view(), 0.5, 0.5, 4.5, 0.5);
   const GlobalPlan b = shortcut.makePlan(m.view(), 0.5, 0.5, 4.5, 0.5);
@@ -106,13 +100,7 @@ TEST(PathShortcut, NeverCutsThroughALethalCornerNorPaysMoreThanTheGridPath)
 TEST(PathShortcut, PassesAPersonalSpaceAsFarAsTheGridPathWithFewerTurns)
 {
   sl::Costmap m(300, 120, 0.05, 0.0, 0.0);
-  for (unsigned i = 0; i < 300; ++i)
-    for (unsigned j = 0; j < 120; ++j)
-    {
-      const double dx = (i + 0.5) * 0.05 - 4.3, dy = (j + 0.5) * 0.05 - 2.4;
-      const double c = 252.0 * std::exp(-(dx * dx + dy * dy) / (2.0 * 0.25));
-      m.setCost(i, j, static_cast<std::uint8_t>(c >= 10.0 ? c : 0.0));
-    }
+  test::paintGaussian(m, 4.3, 2.4, 252.0, 0.5);
   GlobalPlanner grid_only(params(false)), shortcut(params(true));
   const GlobalPlan a = grid_only.makePlan(m.view(), 0.5, 3.0, 14.0, 3.0);
   const GlobalPlan b = shortcut.makePlan(m.view(), 0.5, 3.0, 14.0, 3.0);

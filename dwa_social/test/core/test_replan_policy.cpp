@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "cost_blob.h"
 #include "dwa_social/core/global_planner.h"
 #include "dwa_social/core/goal_blockage.h"
 #include "dwa_social/core/replan_policy.h"
@@ -121,13 +122,7 @@ TEST(ReplanPolicy, TakesTheDetourWhenAPersonStepsOntoALongStraightPlan)
     GlobalPlanner gp(GlobalPlannerParams{});
     const Path2 followed = gp.makePlan(m.view(), 0.5, 2.0, length + 0.5, 2.0).path;
     // a standing person 0.3 m beside the line, 3 m ahead: a round Gaussian of 252 with sigma 0.5 m
-    for (unsigned i = 0; i < nx; ++i)
-      for (unsigned j = 0; j < 80; ++j)
-      {
-        const double dx = (i + 0.5) * 0.05 - 3.5, dy = (j + 0.5) * 0.05 - 2.3;
-        const double c = 252.0 * std::exp(-(dx * dx + dy * dy) / (2.0 * 0.25));
-        m.setCost(i, j, static_cast<std::uint8_t>(c >= 10.0 ? std::min(c, 252.0) : 0.0));
-      }
+    test::paintGaussian(m, 3.5, 2.3, 252.0, 0.5);
     const GlobalPlan fresh = gp.makePlan(m.view(), 0.5, 2.0, length + 0.5, 2.0);
     ASSERT_TRUE(fresh.ok);
     const double current = gp.pathCost(m.view(), followed);
