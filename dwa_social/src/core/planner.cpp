@@ -288,7 +288,8 @@ std::string Planner::summariseRejections() const
 PlanResult Planner::computeVelocityCommands(const Pose2& robot, double v, double w,
                                             const social_layer::core::GridView& grid)
 {
-  applySocialScale(stall_.scale());
+  if (stall_.scale() != social_scale_)  // the weights change only when the relaxation steps
+    applySocialScale(stall_.scale());
   const PlanResult r = computeCommand(robot, v, w, grid);
   if (r.status != PlanStatus::kInvalidInput)
     stall_.update(params_.control_period, r.status == PlanStatus::kFollowing, r.v, robot);
