@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "dwa_social/core/admissible_velocities.h"
 #include "dwa_social/core/dynamic_window.h"
 #include "dwa_social/core/evasion.h"
+#include "dwa_social/core/velocity_samples.h"
 #include "dwa_social/critics/clearance.h"
 #include "dwa_social/critics/heading.h"
 #include "dwa_social/critics/oscillation.h"
@@ -352,11 +354,16 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
       jerk_limited = true;
     }
   }
+  // "Keep turning as commanded" and "straight" are samples of the window (velocity_samples.h); not inside
+  // the jerk window, whose fine grid is centred on continuing the last angular acceleration instead.
+  hold_w_ = have_last_cmd_ ? last_w_ : w;
+  snap_samples_ = !jerk_limited;
   int best = evaluateWindow(robot, win);
   jerk_window_dropped_ = false;
   if (best < 0 && jerk_limited)
   {
     jerk_window_dropped_ = true;
+    snap_samples_ = true;
     best = evaluateWindow(robot, full);
   }
   double kept = 0.0;
@@ -434,13 +441,15 @@ int Planner::evaluateWindow(const Pose2& robot, const VelocityWindow& win)
   }
   candidate_count_ = n;
   table_.reset(n, scorer_.size());
+  turnRateSamples(win.w, nw, snap_samples_ ? hold_w_ : std::numeric_limits<double>::quiet_NaN(), w_samples_,
+                  snap_samples_);
   std::size_t i = 0;
   for (int a = 0; a < nv; ++a)
   {
     const double vs = sample(win.v, nv, a);
     for (int b = 0; b < nw; ++b, ++i)
     {
-      const double ws = sample(win.w, nw, b);
+      const double ws = w_samples_[static_cast<std::size_t>(b)];
       Trajectory& traj = candidates_[i];
       rollout(robot, vs, ws, params_.rollout, traj);
       FootprintStats& st = stats_[i];

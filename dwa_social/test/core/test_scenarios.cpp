@@ -322,6 +322,25 @@ double angularJerkRms(const Outcome& out)
 }
 }  // namespace
 
+// A straight run with nothing in the way (robot facing the goal 8 m ahead, no people): the commanded turn
+// rate stays exactly 0. With the plain even grid of 20 turn-rate samples around w = 0 there is no 0 to
+// pick, and the command alternated +-0.01 rad/s every cycle (angular jerk RMS 3.0 rad/s^3 here, 4.2
+// rad/s^3 in social_sim); velocity_samples.h anchors 0 and the held command in the grid.
+TEST(Scenario, AStraightRunCommandsNoTurnAtAll)
+{
+  World hall({}, false, 10.0);
+  const Outcome out = hall.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 40.0,
+                               [](double) { return std::vector<sl::PersonState>{}; }, World::plannerParams());
+  ASSERT_TRUE(out.reached);
+  double max_turn = 0.0;
+  for (std::size_t k = 1; k < out.poses.size(); ++k)
+    max_turn = std::max(max_turn, std::fabs(std::remainder(out.poses[k].theta - out.poses[k - 1].theta, 2.0 * M_PI)));
+  std::printf("straight run: angular jerk RMS %.3f rad/s^3, largest turn per cycle %.4f rad\n", angularJerkRms(out),
+              max_turn);
+  EXPECT_LT(angularJerkRms(out), 0.2);
+  EXPECT_EQ(omegaSignFlips(out), 0);
+}
+
 // The angular jerk window: past the jittering tracked person of the smoothness test, the command's
 // angular jerk drops (to about half), without losing the goal or distance. It does not reduce the
 // turn-rate sign flips (the smoothness critic does that); they may rise by a couple. Measured on the

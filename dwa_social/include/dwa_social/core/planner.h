@@ -128,6 +128,9 @@ private:
   bool have_last_cmd_ = false;  // jerk memory: the last two commands were planned (kFollowing)
   double last_w_ = 0.0;  // rad/s, last commanded w
   double last_alpha_ = 0.0;  // rad/s^2, (last w - the one before) / control period
+  double hold_w_ = 0.0;  // rad/s, the turn-rate sample kept exact this cycle (last command, or the measured w)
+  bool snap_samples_ = true;  // anchor hold_w_ and 0 in the samples this cycle
+  std::vector<double> w_samples_;  // rad/s, this cycle's turn-rate samples (velocity_samples.h)
   bool jerk_window_dropped_ = false;  // the last cycle fell back to the full V_d window
   StallRelaxation stall_;
   double social_scale_ = 1.0;
