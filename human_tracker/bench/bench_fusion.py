@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
+sys.path[:0] = [str(Path(__file__).resolve().parents[2] / p / "src") for p in ("human_tracker", "social_common")]
 
 import human_tracker.core.tracker as tracker_module  # noqa: E402
 from human_tracker.core.track import Track  # noqa: E402

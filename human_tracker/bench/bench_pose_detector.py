@@ -25,7 +25,7 @@ from tqdm import tqdm
 try:
     import human_tracker  # noqa: F401 - found through the devel space when built
 except ImportError:  # run straight from the source tree
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
+    sys.path[:0] = [str(Path(__file__).resolve().parents[2] / p / "src") for p in ("human_tracker", "social_common")]
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "test" / "unit"))
 
 import cv2  # noqa: E402

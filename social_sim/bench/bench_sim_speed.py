@@ -25,7 +25,7 @@ from tqdm import tqdm  # noqa: E402
 
 PKG = Path(__file__).resolve().parents[1]
 ROOT = PKG.parent
-sys.path[:0] = [str(PKG / "src"), str(ROOT / "human_tracker" / "src")]
+sys.path[:0] = [str(PKG / "src"), str(ROOT / "human_tracker" / "src"), str(ROOT / "social_common" / "src")]
 
 from social_sim.core.scenario import load_scenario  # noqa: E402
 from social_sim.core.simulation import Simulation  # noqa: E402

@@ -11,7 +11,7 @@ import rospy
 import rostest
 from sensor_msgs.msg import LaserScan
 
-from human_tracker.core.training_data import render_synthetic_scan
+from human_tracker.core.synthetic_scan import render_synthetic_scan
 from human_tracker.msg import Detection, Detections
 
 FRAME = "base_laser"

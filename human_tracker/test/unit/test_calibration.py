@@ -12,7 +12,7 @@ import yaml
 from human_tracker.core.calibration import (CalibrationAccumulator, CalibrationParams, MarkerDetector,
                                             camera_offsets, front_distance, launch_snippet, transform_dict,
                                             write_outputs)
-from human_tracker.core.params import ParameterError, from_mapping
+from social_common.params import ParameterError, from_mapping
 
 CONFIG = Path(__file__).resolve().parents[3] / "config" / "calibration.yaml"
 K = np.array([[615.0, 0, 322.0], [0, 615.0, 238.0], [0, 0, 1]])

@@ -2,7 +2,9 @@
 import numpy as np
 import pytest
 
-from human_tracker.core import training_data as td
+from human_tracker.core.leg_bags import iter_labelled_scans, training_data_available
+from human_tracker.core.leg_data_paths import leg_training_dir
+from human_tracker.core.leg_dataset import build_dataset, is_held_out
 from human_tracker.core.leg_classifier import (FEATURE_NAMES_KEY, LegClassifier, LegModelError,
                                                default_model_path)
 from human_tracker.core.leg_features import FEATURE_NAMES
@@ -83,12 +85,12 @@ def test_committed_model_obeys_the_contract_and_is_small():
     assert clf.metadata[FEATURE_NAMES_KEY] == ",".join(FEATURE_NAMES)
 
 
-@pytest.mark.skipif(not td.training_data_available(),
-                    reason=f"real leg training bags absent from {td.leg_training_dir()}")
+@pytest.mark.skipif(not training_data_available(),
+                    reason=f"real leg training bags absent from {leg_training_dir()}")
 def test_committed_model_finds_legs_in_the_held_out_real_scans():
-    held_out = (item for item in td.iter_labelled_scans()
-                if td.is_held_out(item.index, item.sequence_length, 0.2))
-    ds = td.build_dataset(held_out, test_fraction=0.2)
+    held_out = (item for item in iter_labelled_scans()
+                if is_held_out(item.index, item.sequence_length, 0.2))
+    ds = build_dataset(held_out, test_fraction=0.2)
     assert ds.held_out.all() and ds.labels.sum() > 100
     p = LegClassifier(default_model_path()).predict_proba(ds.features)
     predicted = p >= LegDetectorParams().leg_probability_threshold

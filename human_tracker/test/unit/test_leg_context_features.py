@@ -6,7 +6,7 @@ from human_tracker.core.leg_context_features import (CONTEXT_FEATURE_NAMES, EDGE
                                                      NEIGHBOUR_DISTANCE_CAP, context_features)
 from human_tracker.core.leg_features import FEATURE_NAMES, SHAPE_FEATURE_NAMES, scan_features
 from human_tracker.core.scan_clustering import ScanClusters, cluster_scan
-from human_tracker.core.training_data import render_synthetic_scan
+from human_tracker.core.synthetic_scan import render_synthetic_scan
 
 COL = {name: i for i, name in enumerate(CONTEXT_FEATURE_NAMES)}
 

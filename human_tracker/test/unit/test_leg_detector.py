@@ -7,7 +7,7 @@ import pytest
 from human_tracker.core.leg_classifier import LegClassifier, default_model_path
 from human_tracker.core.leg_detector import LegDetector, Scan
 from human_tracker.core.leg_params import LegDetectorParams
-from human_tracker.core.training_data import render_synthetic_scan
+from human_tracker.core.synthetic_scan import render_synthetic_scan
 from human_tracker.core.types import SOURCE_LIDAR
 
 WALLS = [(4.5, -3.0, 4.5, 3.0), (-1.0, 2.5, 4.5, 2.5)]

@@ -8,7 +8,7 @@ from human_tracker.core import leg_features as lf
 from human_tracker.core.leg_features import (SHAPE_FEATURE_NAMES, RADIUS_CAP, compute_features,
                                              leg_centres)
 from human_tracker.core.scan_clustering import ScanClusters, cluster_scan
-from human_tracker.core.training_data import render_synthetic_scan
+from human_tracker.core.synthetic_scan import render_synthetic_scan
 
 COL = {name: i for i, name in enumerate(SHAPE_FEATURE_NAMES)}
 

@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 from human_tracker.core.leg_params import LegDetectorParams
-from human_tracker.core.params import ParameterError, from_mapping
+from social_common.params import ParameterError, from_mapping
 
 YAML = Path(__file__).resolve().parents[3] / "config" / "leg_detector.yaml"
 

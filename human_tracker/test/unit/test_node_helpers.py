@@ -2,7 +2,7 @@
 names refused at startup."""
 import pytest
 
-from human_tracker.core.params import topic_name_problem
+from social_common.params import topic_name_problem
 from human_tracker.core.throttle import KindThrottle, counted
 
 

@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from human_tracker.core.params import ParameterError, from_mapping
+from social_common.params import ParameterError, from_mapping
 from human_tracker.core.pose_params import PoseDetectorParams
 
 CONFIG = Path(__file__).resolve().parents[3] / "config" / "pose_detector.yaml"

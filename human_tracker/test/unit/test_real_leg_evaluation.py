@@ -3,7 +3,10 @@ import numpy as np
 import pytest
 
 from human_tracker.core import real_leg_evaluation as rle
-from human_tracker.core import training_data as td
+from human_tracker.core.leg_bags import LabelledScan, iter_labelled_scans, training_data_available
+from human_tracker.core.leg_data_paths import leg_training_dir
+from human_tracker.core.leg_dataset import is_held_out
+from human_tracker.core.synthetic_scan import render_synthetic_scan
 from human_tracker.core.leg_detector import LegDetector
 from human_tracker.core.leg_features import FEATURE_NAMES
 from human_tracker.core.leg_params import LegDetectorParams
@@ -20,8 +23,8 @@ class ByWidth:
 
 
 def labelled(circles, segments, legs, sequence, index=0, n=1):
-    scan = td.render_synthetic_scan(circles, segments)
-    return td.LabelledScan(scan, None if legs is None else np.array(legs, float).reshape(-1, 2),
+    scan = render_synthetic_scan(circles, segments)
+    return LabelledScan(scan, None if legs is None else np.array(legs, float).reshape(-1, 2),
                            sequence, index, n)
 
 
@@ -38,7 +41,7 @@ def test_person_found_on_a_positive_scan_and_false_people_counted_on_an_empty_ro
     clusters = detector.cluster(pos.scan)
     # Labels are the leg clusters' centroids, as in the data set.
     leg_rows = [k for k in range(clusters.n_clusters) if clusters.centroids()[k][0] < 3.0]
-    pos = td.LabelledScan(pos.scan, clusters.centroids()[leg_rows], "pos", 0, 1)
+    pos = LabelledScan(pos.scan, clusters.centroids()[leg_rows], "pos", 0, 1)
     post = labelled([(2.0, 1.0, 0.06)], wall, None, "neg", 0, 1)   # a leg-sized post, no person
     scans = rle.prepare_scans([pos, post], detector, test_fraction=0.2)
     assert [s.labels.tolist().count(1) for s in scans] == [2, 0]
@@ -63,15 +66,15 @@ def test_held_out_selection_follows_the_block_split(detector):
     assert rle.recordings(scans) == ["r"]
 
 
-@pytest.mark.skipif(not td.training_data_available(),
-                    reason=f"real leg training bags absent from {td.leg_training_dir()}")
+@pytest.mark.skipif(not training_data_available(),
+                    reason=f"real leg training bags absent from {leg_training_dir()}")
 def test_committed_detector_on_the_held_out_real_blocks():
     """Held-out person-level figures of the committed model at the configured thresholds: lower
     bounds a little under what it measured (README), so a regression fails."""
     from human_tracker.core.leg_classifier import LegClassifier, default_model_path
 
     detector = LegDetector(LegDetectorParams(), LegClassifier(default_model_path()))
-    items = (it for it in td.iter_labelled_scans() if td.is_held_out(it.index, it.sequence_length, 0.2))
+    items = (it for it in iter_labelled_scans() if is_held_out(it.index, it.sequence_length, 0.2))
     scans = rle.prepare_scans(items, detector)
     score = rle.person_scores(scans, rle.scan_probabilities(scans, detector), detector)
     assert score.labelled > 150 and score.negative_scans > 200

@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from human_tracker.core.params import ParameterError, from_mapping
+from social_common.params import ParameterError, from_mapping
 from human_tracker.core.tracker_params import FusionNodeParams, TrackerParams
 
 YAML = Path(__file__).resolve().parents[3] / "config" / "fusion.yaml"

@@ -161,7 +161,7 @@ def test_published_speed_is_limited_to_max_speed_and_counted():
 
 
 def test_new_parameters_are_validated_by_name():
-    from human_tracker.core.params import ParameterError, from_mapping
+    from social_common.params import ParameterError, from_mapping
 
     for key, bad in (("max_future_jump", 0.0), ("max_future_jump", 0.1), ("clock_jump_confirm", 0),
                      ("clock_jump_confirm", 1.5), ("max_detection_range", -1.0), ("max_speed", float("inf"))):

@@ -3,7 +3,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[3]
-for sub in ("social_eval/src", "human_tracker/src", "social_sim/src"):
+for sub in ("social_eval/src", "human_tracker/src", "social_sim/src", "social_common/src"):
     path = str(ROOT / sub)
     if path not in sys.path:
         sys.path.insert(0, path)

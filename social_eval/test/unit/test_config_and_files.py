@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from human_tracker.core.calibration import CalibrationParams, CalibrationResult, write_outputs
-from human_tracker.core.params import ParameterError
+from social_common.params import ParameterError
 from social_eval.core.eval_params import EvalParams, load_eval_params
 from social_eval.core.robot_files import calibration_transform, load_map
 

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from human_tracker.core.params import ParameterError
+from social_common.params import ParameterError
 from social_eval.core.personal_space import (LETHAL_COST, PersonalSpaceParams, load_personal_space_params,
                                              max_personal_space_cost, personal_space_cost, params_from_layer_config)
 

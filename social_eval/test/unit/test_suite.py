@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from helpers import straight_pass
-from human_tracker.core.params import ParameterError
+from social_common.params import ParameterError
 from social_eval.core.collisions import judge_contacts
 from social_eval.core.episode import EpisodeTrace
 from social_eval.core.eval_params import EvalParams

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from human_tracker.core.params import ParameterError, from_mapping
+from social_common.params import ParameterError, from_mapping
 from social_sim.core.node_params import SimulatorNodeParams
 
 CONFIG = Path(__file__).resolve().parents[2] / "config" / "simulator.yaml"
@@ -39,6 +39,7 @@ def test_core_never_imports_ros():
             "('rospy', 'genpy', 'tf2_ros', 'sensor_msgs', 'human_tracker.msg')]; print(bad); sys.exit(bool(bad))")
     src = Path(__file__).resolve().parents[2] / "src"
     tracker = Path(__file__).resolve().parents[3] / "human_tracker" / "src"
-    env = {"PYTHONPATH": f"{src}:{tracker}", "PATH": "/usr/bin:/bin"}
+    common = Path(__file__).resolve().parents[3] / "social_common" / "src"
+    env = {"PYTHONPATH": f"{src}:{tracker}:{common}", "PATH": "/usr/bin:/bin"}
     result = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr

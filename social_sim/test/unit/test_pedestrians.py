@@ -114,7 +114,7 @@ def test_variation_draws_different_speeds_per_person_reproducibly():
 
 
 def test_invalid_behaviour_is_refused():
-    from human_tracker.core.params import ParameterError
+    from social_common.params import ParameterError
     with pytest.raises(ParameterError, match="behaviour"):
         crowd([PedestrianSpec(1, (0.0, 0.0), behaviour="teleport")])
 

@@ -20,6 +20,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
+from human_tracker.core.scan import Scan, scan_from_message
 from human_tracker.core.transform_buffer import TransformBuffer
 from human_tracker.core.types import Detection, DetectionBatch
 
@@ -41,16 +42,11 @@ class BagFormatError(ValueError):
 
 @dataclass(frozen=True)
 class ScanEvent:
-    """One sensor_msgs/LaserScan as plain numbers (stamp s, angles rad, ranges m)."""
+    """One sensor_msgs/LaserScan of the bag: header stamp (s), frame and the scan itself."""
 
     stamp: float
     frame_id: str
-    ranges: np.ndarray
-    angle_min: float
-    angle_max: float
-    angle_increment: float
-    range_min: float
-    range_max: float
+    scan: Scan
 
 
 @dataclass(frozen=True)
@@ -144,10 +140,7 @@ def ground_truth_from_msg(msg: Any) -> Tuple[Tuple[Any, ...], np.ndarray]:
 
 
 def _scan_event(msg: Any, stamp: float) -> ScanEvent:
-    return ScanEvent(stamp=stamp, frame_id=msg.header.frame_id.lstrip("/"),
-                     ranges=np.asarray(msg.ranges, dtype=float), angle_min=float(msg.angle_min),
-                     angle_max=float(msg.angle_max), angle_increment=float(msg.angle_increment),
-                     range_min=float(msg.range_min), range_max=float(msg.range_max))
+    return ScanEvent(stamp=stamp, frame_id=msg.header.frame_id.lstrip("/"), scan=scan_from_message(msg))
 
 
 class BagReplay:

@@ -28,7 +28,7 @@ import cv2
 import numpy as np
 import yaml
 
-from human_tracker.core.params import require
+from social_common.params import require
 
 #: Rotation (yaw, pitch, roll) of an optical frame (z forward, x right, y down) in a body frame.
 OPTICAL_YPR = (-math.pi / 2, 0.0, -math.pi / 2)
@@ -66,7 +66,7 @@ class CalibrationParams:
     publish_period_ms: int = 100               # static_transform_publisher period, ms
 
     def validate(self) -> None:
-        """Raise :class:`~human_tracker.core.params.ParameterError` naming the first bad key."""
+        """Raise :class:`~social_common.params.ParameterError` naming the first bad key."""
         name = str(self.dictionary)
         require(name.startswith("DICT_") and hasattr(cv2.aruco, name), "dictionary",
                 f"must name a cv2.aruco predefined dictionary (e.g. DICT_4X4_50), got {self.dictionary!r}")

@@ -15,36 +15,12 @@ from human_tracker.core.leg_features import (FEATURE_NAMES, cluster_covariances,
                                              scan_features)
 from human_tracker.core.leg_pairing import Leg, pair_legs
 from human_tracker.core.leg_params import LegDetectorParams
+from human_tracker.core.scan import Scan
 from human_tracker.core.scan_clustering import (ScanClusters, cluster_scan, scan_geometry_problem,
                                                 valid_beam_mask)
 from human_tracker.core.types import Detection
 
 _DISTANCE_COLUMN = FEATURE_NAMES.index("distance")
-
-
-@dataclass(frozen=True)
-class Scan:
-    """A 2D laser scan as plain numbers (the fields of ``sensor_msgs/LaserScan`` we use).
-
-    Attributes
-    ----------
-    ranges : np.ndarray, shape (N,)
-        Ranges in metres (NaN/inf allowed: such beams are skipped).
-    angle_min, angle_max, angle_increment : float
-        Radians in the scan frame; ``angle_increment`` may be negative.
-    range_min, range_max : float
-        Valid range interval in metres.
-    """
-
-    ranges: np.ndarray
-    angle_min: float
-    angle_max: float
-    angle_increment: float
-    range_min: float
-    range_max: float
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "ranges", np.asarray(self.ranges, dtype=float).ravel())
 
 
 @dataclass(frozen=True)

@@ -4,7 +4,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from human_tracker.core.params import require
+from social_common.params import require
 
 
 @dataclass(frozen=True)
@@ -53,7 +53,7 @@ class LegDetectorParams:
     inference_threads: int = 1
 
     def validate(self) -> None:
-        """Raise :class:`~human_tracker.core.params.ParameterError` naming the first bad key."""
+        """Raise :class:`~social_common.params.ParameterError` naming the first bad key."""
         def positive(name: str) -> None:
             value = getattr(self, name)
             require(math.isfinite(value) and value > 0, name, f"must be a finite number > 0, got {value}")
@@ -81,3 +81,8 @@ class LegDetectorParams:
                 f"must be a string (file path), got {self.model_path!r}")
         require(isinstance(self.inference_threads, int) and 1 <= self.inference_threads <= 16,
                 "inference_threads", f"must be an integer in [1, 16], got {self.inference_threads}")
+
+
+#: The detector's defaults: the one source of the clustering (``cluster_distance``,
+#: ``min_points_per_cluster``) the training data, the dataset tools and :func:`cluster_scan` default to.
+LEG_DEFAULTS = LegDetectorParams()

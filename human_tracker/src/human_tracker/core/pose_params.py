@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from human_tracker.core.params import require
+from social_common.params import require
 
 
 @dataclass(frozen=True)
@@ -51,7 +51,7 @@ class PoseDetectorParams:
     publish_debug_image: bool = False  # publish ~debug_image with the keypoints drawn
 
     def validate(self) -> None:
-        """Raise :class:`~human_tracker.core.params.ParameterError` naming the first bad key."""
+        """Raise :class:`~social_common.params.ParameterError` naming the first bad key."""
         require(isinstance(self.model_path, str), "model_path", "must be a string")
         require(isinstance(self.intra_op_threads, int) and self.intra_op_threads >= 0,
                 "intra_op_threads", f"must be an integer >= 0, got {self.intra_op_threads!r}")

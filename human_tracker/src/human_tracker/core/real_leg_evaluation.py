@@ -20,7 +20,8 @@ from typing import Callable, Dict, Iterable, List, Optional, Sequence
 
 import numpy as np
 
-from human_tracker.core import training_data as td
+from human_tracker.core.leg_bags import LabelledScan
+from human_tracker.core.leg_dataset import cluster_labels, is_held_out
 from human_tracker.core.cluster_metrics import binary_metrics
 from human_tracker.core.leg_detector import LegDetector
 from human_tracker.core.leg_pairing import pair_legs
@@ -48,7 +49,7 @@ class PreparedScan:
         In the final ``test_fraction`` block of its recording.
     """
 
-    item: td.LabelledScan
+    item: LabelledScan
     clusters: ScanClusters
     features: np.ndarray
     labels: np.ndarray
@@ -60,7 +61,7 @@ class PreparedScan:
         return self.item.labels is None
 
 
-def prepare_scans(items: Iterable[td.LabelledScan], detector: LegDetector, test_fraction: float = 0.2,
+def prepare_scans(items: Iterable[LabelledScan], detector: LegDetector, test_fraction: float = 0.2,
                   match_tolerance: float = 0.05) -> List[PreparedScan]:
     """Cluster (with the detector's parameters) and featurise every scan, and label its clusters."""
     out = []
@@ -68,8 +69,8 @@ def prepare_scans(items: Iterable[td.LabelledScan], detector: LegDetector, test_
         clusters = detector.cluster(item.scan)
         features = detector.features(item.scan, clusters)
         out.append(PreparedScan(item, clusters, features,
-                                td.cluster_labels(clusters, item.labels, match_tolerance),
-                                td.is_held_out(item.index, item.sequence_length, test_fraction)))
+                                cluster_labels(clusters, item.labels, match_tolerance),
+                                is_held_out(item.index, item.sequence_length, test_fraction)))
     return out
 
 

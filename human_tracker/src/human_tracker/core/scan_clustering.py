@@ -16,6 +16,8 @@ from typing import Optional
 
 import numpy as np
 
+from human_tracker.core.leg_params import LEG_DEFAULTS
+
 #: Tolerance (beams) when checking ``len(ranges)`` against angle_min/max/increment: drivers disagree on
 #: whether ``angle_max`` is the last beam's angle (``angle_min + (n - 1) inc``) or one increment past
 #: it (``angle_min + n inc``, e.g. LD19: -pi..pi with 450 beams). Float32 rounding comes on top (see
@@ -139,7 +141,8 @@ def valid_beam_mask(ranges: np.ndarray, range_min: float, range_max: float) -> n
 
 
 def cluster_scan(ranges: np.ndarray, angle_min: float, angle_increment: float, range_min: float,
-                 range_max: float, gap: float = 0.13, min_points: int = 3) -> ScanClusters:
+                 range_max: float, gap: float = LEG_DEFAULTS.cluster_distance,
+                 min_points: int = LEG_DEFAULTS.min_points_per_cluster) -> ScanClusters:
     """Cluster the valid beams of a scan by the Euclidean gap between consecutive points.
 
     Parameters
@@ -154,7 +157,8 @@ def cluster_scan(ranges: np.ndarray, angle_min: float, angle_increment: float, r
     range_min, range_max : float
         Valid range interval of the sensor in metres.
     gap : float
-        A new cluster starts where two consecutive valid points are farther apart than this (m).
+        A new cluster starts where two consecutive valid points are farther apart than this (m);
+        default the leg detector's ``cluster_distance``.
     min_points : int
         Clusters with fewer points are dropped.
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from human_tracker.core.params import ParameterError, require
+from social_common.params import ParameterError, require
 
 #: Allowed values of :attr:`TrackerParams.kalman_backend`.
 KALMAN_BACKENDS = ("numpy", "filterpy")

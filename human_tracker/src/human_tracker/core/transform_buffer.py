@@ -15,20 +15,12 @@ from typing import Dict, List, Tuple
 
 import numpy as np
 
+from social_common.rotation import quaternion_to_matrix
 from human_tracker.core.types import SOURCE_CAMERA, Detection, DetectionBatch
 
 
 class TransformLookupError(LookupError):
     """No transform between two frames at the requested time; the message says why."""
-
-
-def quaternion_to_matrix(q: np.ndarray) -> np.ndarray:
-    """Rotation matrix of unit quaternion ``q = (x, y, z, w)`` (normalised here)."""
-    x, y, z, w = np.asarray(q, dtype=float) / np.linalg.norm(q)
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
 
 
 def slerp(q0: np.ndarray, q1: np.ndarray, s: float) -> np.ndarray:

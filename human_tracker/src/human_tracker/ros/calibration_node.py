@@ -31,7 +31,7 @@ from sensor_msgs.msg import CameraInfo, Image, LaserScan
 from human_tracker.core.calibration import (CalibrationAccumulator, CalibrationParams, CalibrationResult,
                                             MarkerDetector, OutputPathError, check_output_paths,
                                             front_distance, write_outputs)
-from human_tracker.core.params import ParameterError, from_mapping
+from social_common.params import ParameterError, from_mapping
 from human_tracker.core.throttle import KindThrottle, counted
 from human_tracker.ros.conversions import ImageEncodingError, image_to_numpy
 

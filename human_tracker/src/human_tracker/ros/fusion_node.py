@@ -29,7 +29,8 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from human_tracker.core.bag_replay import detections_from_msg
-from human_tracker.core.params import ParameterError, from_mapping, topic_name_problem
+from social_common.params import ParameterError, from_mapping, topic_name_problem
+from social_common.rotation import quaternion_from_yaw
 from human_tracker.core.throttle import KindThrottle, counted
 from human_tracker.core.track import TrackState
 from human_tracker.core.tracker import (REJECTED_OFF_TIME_LINE, RESET_CLOCK_JUMP, CameraView, Tracker,
@@ -114,7 +115,8 @@ def marker_array(tracks: List[TrackState], stamp: rospy.Time, frame: str) -> Mar
         yaw = math.atan2(evecs[1, 1], evecs[0, 1])              # along the major axis
         ellipse = marker("covariance", Marker.CYLINDER)
         ellipse.pose.position = Point(x, y, 0.02)
-        ellipse.pose.orientation.z, ellipse.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        o = ellipse.pose.orientation
+        o.x, o.y, o.z, o.w = quaternion_from_yaw(yaw)
         axes = 2.0 * ELLIPSE_SIGMA * np.sqrt(np.maximum(evals, 1e-6))
         ellipse.scale = Vector3(float(axes[1]), float(axes[0]), 0.02)
         ellipse.color.a = 0.4

@@ -19,9 +19,10 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from human_tracker.core.leg_classifier import LegClassifier, LegModelError, default_model_path
-from human_tracker.core.leg_detector import LegDetectionResult, LegDetector, Scan
+from human_tracker.core.leg_detector import LegDetectionResult, LegDetector
+from human_tracker.core.scan import scan_from_message
 from human_tracker.core.leg_params import LegDetectorParams
-from human_tracker.core.params import ParameterError, from_mapping, topic_name_problem
+from social_common.params import ParameterError, from_mapping, topic_name_problem
 from human_tracker.core.throttle import KindThrottle, counted
 from human_tracker.core.types import SOURCE_LIDAR
 from human_tracker.msg import Detection as DetectionMsg
@@ -43,12 +44,6 @@ def resolve_model_path(configured: str) -> Path:
         return Path(rospkg.RosPack().get_path("human_tracker")) / "models" / "leg_classifier.onnx"
     except Exception:  # rospkg missing or package not on ROS_PACKAGE_PATH: use the source tree
         return default_model_path()
-
-
-def scan_from_msg(msg: LaserScan) -> Scan:
-    """Core scan from a LaserScan message (ranges copied into a float array)."""
-    return Scan(np.asarray(msg.ranges, dtype=float), msg.angle_min, msg.angle_max,
-                msg.angle_increment, msg.range_min, msg.range_max)
 
 
 def detections_msg(header, result: LegDetectionResult) -> Detections:
@@ -104,7 +99,7 @@ class LegDetectorNode:
             rospy.logwarn(counted(message, n))
 
     def on_scan(self, msg: LaserScan) -> None:
-        result = self.detector.detect(scan_from_msg(msg))
+        result = self.detector.detect(scan_from_message(msg))
         if result.problem is not None:
             self._warn("bad_scan", f"leg_detector: bad scan on {self.sub.name} "
                                    f"(frame '{msg.header.frame_id}'): {result.problem}; "

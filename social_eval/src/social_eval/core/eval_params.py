@@ -6,9 +6,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Union
 
-import yaml
-
-from human_tracker.core.params import ParameterError, from_mapping, require
+from social_common.params import from_mapping, require
+from social_common.yaml_files import read_yaml_mapping
 
 
 @dataclass(frozen=True)
@@ -68,13 +67,5 @@ class EvalParams:
 
 def load_eval_params(path: Union[str, Path]) -> EvalParams:
     """Read config/social_eval.yaml; raises ParameterError naming the file or the key."""
-    path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise ParameterError(f"{path}: cannot read evaluation parameters: {exc}") from None
-    if data is None:
-        data = {}
-    if not isinstance(data, dict):
-        raise ParameterError(f"{path}: expected a mapping of evaluation parameters")
+    data = read_yaml_mapping(path, "evaluation parameters", empty_ok=True)
     return from_mapping(EvalParams, data, str(path))

@@ -18,12 +18,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Union
+from typing import Any, Dict, Mapping, Union
 
 import numpy as np
-import yaml
 
-from human_tracker.core.params import ParameterError, from_mapping, require
+from social_common.params import ParameterError, from_mapping, require
+from social_common.yaml_files import read_yaml_mapping
 
 #: costmap_2d's lethal cost, written inside a person's body radius.
 LETHAL_COST = 254
@@ -32,23 +32,48 @@ LETHAL_COST = 254
 LAYER_ONLY_KEYS = ("enabled", "people_topic", "keep_time", "max_person_range", "max_person_speed")
 
 
+#: The social layer's parameter file: the costmaps load it, and it gives this model its defaults.
+LAYER_CONFIG = Path(__file__).resolve().parents[4] / "config" / "social_layer.yaml"
+#: The cost-model keys (the fields of :class:`PersonalSpaceParams`).
+MODEL_KEYS = ("amplitude", "cutoff", "sigma_static", "static_speed_threshold", "velocity_scale",
+              "sigma_min", "side_ratio", "rear_ratio", "body_radius")
+
+
+def _layer_defaults(path: Path) -> Dict[str, float]:
+    """The cost-model values of the layer file ``path``; raises ParameterError naming a missing one."""
+    data = read_yaml_mapping(path, "personal-space parameters")
+    missing = [k for k in MODEL_KEYS if k not in data]
+    if missing:
+        raise ParameterError(f"{path}: missing personal-space parameter(s) {', '.join(missing)}")
+    for key in MODEL_KEYS:
+        value = data[key]
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ParameterError(f"{path}: {key} must be a number, got {value!r}")
+    return {k: float(data[k]) for k in MODEL_KEYS}
+
+
+_DEFAULTS = _layer_defaults(LAYER_CONFIG)
+
+
 @dataclass(frozen=True)
 class PersonalSpaceParams:
     """Parameters of the personal-space model; mirrors ``core::PersonalSpaceParams`` (C++).
 
     Attributes are in the units of config/social_layer.yaml: costs 0..254, sigmas in m (standard
-    deviations), speeds in m/s, ``velocity_scale`` in s.
+    deviations), speeds in m/s, ``velocity_scale`` in s. The defaults are that file's values
+    (:data:`LAYER_CONFIG`, read once at import), the file the costmaps load: the numbers are written
+    once, in the YAML.
     """
 
-    amplitude: float = 252.0
-    cutoff: float = 10.0
-    sigma_static: float = 0.5
-    static_speed_threshold: float = 0.1
-    velocity_scale: float = 2.0
-    sigma_min: float = 0.5
-    side_ratio: float = 2.0 / 3.0
-    rear_ratio: float = 0.5
-    body_radius: float = 0.25
+    amplitude: float = _DEFAULTS["amplitude"]
+    cutoff: float = _DEFAULTS["cutoff"]
+    sigma_static: float = _DEFAULTS["sigma_static"]
+    static_speed_threshold: float = _DEFAULTS["static_speed_threshold"]
+    velocity_scale: float = _DEFAULTS["velocity_scale"]
+    sigma_min: float = _DEFAULTS["sigma_min"]
+    side_ratio: float = _DEFAULTS["side_ratio"]
+    rear_ratio: float = _DEFAULTS["rear_ratio"]
+    body_radius: float = _DEFAULTS["body_radius"]
 
     def validate(self) -> None:
         """Same ranges as the C++ ``validate()``; raises ParameterError naming the key."""
@@ -76,13 +101,7 @@ def load_personal_space_params(path: Union[str, Path]) -> PersonalSpaceParams:
     ParameterError
         The file is missing, not a mapping, or holds an unknown / out-of-range key (named).
     """
-    path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise ParameterError(f"{path}: cannot read personal-space parameters: {exc}") from None
-    if not isinstance(data, dict):
-        raise ParameterError(f"{path}: expected a mapping of social-layer parameters")
+    data = read_yaml_mapping(path, "personal-space parameters")
     return params_from_layer_config(data, str(path))
 
 

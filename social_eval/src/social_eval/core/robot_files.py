@@ -16,20 +16,9 @@ from pathlib import Path
 from typing import Any, Dict, Tuple, Union
 
 import numpy as np
-import yaml
 
-from human_tracker.core.params import ParameterError
-
-
-def _read_yaml(path: Union[str, Path], what: str) -> Dict[str, Any]:
-    path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise ParameterError(f"{path}: cannot read the {what}: {exc}") from None
-    if not isinstance(data, dict):
-        raise ParameterError(f"{path}: the {what} must be a mapping")
-    return data
+from social_common.params import ParameterError
+from social_common.yaml_files import read_yaml_mapping
 
 
 def _number(data: Dict[str, Any], key: str, path: Union[str, Path]) -> float:
@@ -53,7 +42,7 @@ class StaticTransform:
 
 def calibration_transform(path: Union[str, Path]) -> StaticTransform:
     """The camera pose from a calibration YAML; raises ParameterError naming file and key."""
-    data = _read_yaml(path, "camera-LiDAR calibration")
+    data = read_yaml_mapping(path, "the camera-LiDAR calibration")
     for key in ("parent_frame", "child_frame"):
         if not isinstance(data.get(key), str) or not data[key]:
             raise ParameterError(f"{path}: {key}: expected a frame name, got {data.get(key)!r}")
@@ -82,7 +71,7 @@ def load_map(path: Union[str, Path]) -> OccupancyMap:
     import cv2  # imported here: only this function needs it
 
     path = Path(path)
-    data = _read_yaml(path, "map YAML")
+    data = read_yaml_mapping(path, "the map YAML")
     image_name = data.get("image")
     if not isinstance(image_name, str):
         raise ParameterError(f"{path}: image: expected a file name, got {image_name!r}")

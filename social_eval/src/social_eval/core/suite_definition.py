@@ -22,9 +22,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, Sequence, Tuple, Union
 
-import yaml
-
-from human_tracker.core.params import ParameterError
+from social_common.params import ParameterError
+from social_common.yaml_files import read_yaml
 
 VARIANTS = ("social", "ablation")
 _KEYS = {"name", "description", "seed", "categories", "variants", "real_time_factor", "use_tracker"}
@@ -89,9 +88,4 @@ def suite_from_mapping(data: object, known_categories: Sequence[str], source: st
 
 def load_suite(path: Union[str, Path], known_categories: Sequence[str]) -> SuiteDefinition:
     """Read a suite YAML; raises ParameterError naming the file (and the key)."""
-    path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise ParameterError(f"{path}: cannot read the suite: {exc}") from None
-    return suite_from_mapping(data, known_categories, str(path))
+    return suite_from_mapping(read_yaml(path, "the suite"), known_categories, str(path))

@@ -31,7 +31,8 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Float64, UInt32
 
-from human_tracker.core.params import ParameterError
+from social_common.params import ParameterError
+from social_common.rotation import quaternion_from_yaw, yaw_from_quaternion
 from human_tracker.msg import People
 from social_eval.core.episode import (END_ABORTED, END_COLLISION, END_GOAL, END_SHUTDOWN, END_TIME_LIMIT,
                                       EpisodeInfo, EpisodeTrace, PeopleTable)
@@ -42,16 +43,6 @@ STATE_NAMES = {getattr(GoalStatus, n): n for n in ("PENDING", "ACTIVE", "PREEMPT
                                                       "REJECTED", "PREEMPTING", "RECALLING", "RECALLED", "LOST")}
 #: Wall seconds between checks of the end conditions.
 POLL_PERIOD = 0.02
-
-
-def yaw_from_quaternion(q) -> float:
-    """Yaw (rad) of a geometry_msgs quaternion."""
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def quaternion_from_yaw(yaw: float) -> Tuple[float, float, float, float]:
-    """(x, y, z, w) of a rotation about z by ``yaw`` (rad)."""
-    return 0.0, 0.0, math.sin(0.5 * yaw), math.cos(0.5 * yaw)
 
 
 class EpisodeRecorder:
@@ -155,7 +146,7 @@ class EpisodeRecorder:
         v = np.array([[p.velocity.x, p.velocity.y] for p in msg.people], dtype=float).reshape(-1, 2)
         with self._lock:
             self._t.append(stamp)
-            self._pose.append((tr.translation.x, tr.translation.y, yaw_from_quaternion(tr.rotation)))
+            self._pose.append((tr.translation.x, tr.translation.y, yaw_from_quaternion(tr.rotation.x, tr.rotation.y, tr.rotation.z, tr.rotation.w)))
             self._twist.append(self._last_twist)
             self._people.append(ids, xy, v)
 

@@ -9,23 +9,14 @@ A missing or malformed file stops the node with a FATAL line naming the file and
 """
 from __future__ import annotations
 
-import math
-
 import rospy
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import OccupancyGrid
 
-from human_tracker.core.params import ParameterError
+from social_common.params import ParameterError
+from social_common.rotation import quaternion_from_yaw, quaternion_from_yaw_pitch_roll
 from social_eval.core.robot_files import calibration_transform, load_map
-
-
-def _quaternion(yaw: float, pitch: float, roll: float):
-    cy, sy = math.cos(0.5 * yaw), math.sin(0.5 * yaw)
-    cp, sp = math.cos(0.5 * pitch), math.sin(0.5 * pitch)
-    cr, sr = math.cos(0.5 * roll), math.sin(0.5 * roll)
-    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
-            cr * cp * cy + sr * sp * sy)
 
 
 def calibration_tf_main() -> None:
@@ -45,7 +36,7 @@ def calibration_tf_main() -> None:
     msg.child_frame_id = tf.child_frame
     msg.transform.translation.x, msg.transform.translation.y, msg.transform.translation.z = tf.translation
     q = msg.transform.rotation
-    q.x, q.y, q.z, q.w = _quaternion(tf.yaw, tf.pitch, tf.roll)
+    q.x, q.y, q.z, q.w = quaternion_from_yaw_pitch_roll(tf.yaw, tf.pitch, tf.roll)
     broadcaster = tf2_ros.StaticTransformBroadcaster()
     broadcaster.sendTransform(msg)
     rospy.loginfo(f"calibration_tf: {tf.parent_frame} -> {tf.child_frame} at {tf.translation} m, "
@@ -71,8 +62,8 @@ def map_publisher_main() -> None:
     msg.info.resolution = grid.resolution
     msg.info.height, msg.info.width = grid.data.shape
     msg.info.origin.position.x, msg.info.origin.position.y = grid.origin[0], grid.origin[1]
-    msg.info.origin.orientation.z = math.sin(0.5 * grid.origin[2])
-    msg.info.origin.orientation.w = math.cos(0.5 * grid.origin[2])
+    o = msg.info.origin.orientation
+    o.x, o.y, o.z, o.w = quaternion_from_yaw(grid.origin[2])
     msg.data = grid.data.reshape(-1).tolist()
     pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
     pub.publish(msg)

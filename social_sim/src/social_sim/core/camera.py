@@ -22,10 +22,10 @@ from typing import List, Tuple
 
 import numpy as np
 
-from human_tracker.core.params import require
+from social_common.params import require
 from human_tracker.core.types import SOURCE_CAMERA, Detection, DetectionBatch
 
-from .raycast import ray_circle_distances, ray_segment_distances
+from social_common.raycast import ray_circle_distances, ray_segment_distances
 
 #: Frame id of the detections (the D435i colour optical frame).
 OPTICAL_FRAME = "camera_color_optical_frame"

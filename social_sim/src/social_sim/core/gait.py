@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from human_tracker.core.params import require
+from social_common.params import require
 
 #: Lateral side of each foot: index 0 is the left leg (+n), index 1 the right leg (-n).
 _SIDE = np.array([1.0, -1.0])

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from human_tracker.core.params import require
+from social_common.params import require
 
 
 @dataclass(frozen=True)

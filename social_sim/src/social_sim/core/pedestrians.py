@@ -44,7 +44,7 @@ from typing import List, Optional, Tuple
 
 import numpy as np
 
-from human_tracker.core.params import require
+from social_common.params import require
 
 from .gait import Gait, GaitParams, sample_leg_geometry
 from .geometry import closest_points_on_segments, segments_intersect

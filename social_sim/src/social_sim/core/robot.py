@@ -13,7 +13,7 @@ from typing import List, Optional, Tuple
 
 import numpy as np
 
-from human_tracker.core.params import require
+from social_common.params import require
 
 from .geometry import (compose, point_segment_distances, points_in_polygon, polygon_edges, segments_intersect,
                        transform_points, wrap_angle)

@@ -1,7 +1,6 @@
 """Core results -> ROS messages (no logic beyond unit/frame bookkeeping)."""
 from __future__ import annotations
 
-import math
 from typing import List, Tuple
 
 import numpy as np
@@ -13,6 +12,7 @@ from sensor_msgs.msg import LaserScan
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
+from social_common.rotation import quaternion_from_yaw
 from social_sim.core.camera import OPTICAL_FRAME, CameraFrame
 from social_sim.core.occupancy import OccupancyGrid as CoreGrid
 from social_sim.core.pedestrians import PeopleState
@@ -33,7 +33,8 @@ def stamp(t: float) -> rospy.Time:
 
 
 def yaw_quaternion(yaw: float) -> Quaternion:
-    return Quaternion(0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
+    """``geometry_msgs/Quaternion`` of a rotation about z by ``yaw`` (rad)."""
+    return Quaternion(*quaternion_from_yaw(yaw))
 
 
 def transform(t: float, parent: str, child: str, x: float, y: float, z: float, rotation: Quaternion) -> TransformStamped:

@@ -24,7 +24,7 @@ from pathlib import Path
 import rospy
 import tf2_ros
 from geometry_msgs.msg import PoseStamped, Twist
-from human_tracker.core.params import ParameterError, from_mapping
+from social_common.params import ParameterError, from_mapping
 from human_tracker.msg import Detections, People
 from move_base_msgs.msg import MoveBaseActionGoal
 from nav_msgs.msg import OccupancyGrid, Odometry

@@ -4,13 +4,11 @@ import math
 import numpy as np
 import pytest
 
-pytest.importorskip("social_sim.core.simulation", reason="social_sim is not importable")
+from social_sim.core.scenario import load_scenario
+from social_sim.core.simulation import Simulation
 
-from social_sim.core.scenario import load_scenario  # noqa: E402
-from social_sim.core.simulation import Simulation  # noqa: E402
-
-from human_tracker.core import sim_evaluation as se  # noqa: E402
-from human_tracker.core.tracker_params import TrackerParams  # noqa: E402
+from human_tracker.core.tracker_params import TrackerParams
+from tracker_tools.core import sim_evaluation as se
 
 #: Room 8 m x 6 m, robot at the origin facing +x, one person standing 2.5 m ahead.
 STANDING_PERSON = """

@@ -1,6 +1,6 @@
 """The committed leg detector on simulated LD19 scans (360 deg, 450 beams) of social_sim worlds.
 
-Skipped when social_sim is not importable. The person counts as found in a scan when some person
+The person counts as found in a scan when some person
 detection is within 0.15 m of the true body centre (the midpoint of the two true leg centres). Only
 scans with the person within 3 m are scored: at 0.8 deg an LD19 puts fewer than the detector's
 minimum of 3 points on a 12 cm leg beyond ~3.3 m.
@@ -10,12 +10,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-from human_tracker.core import training_data as td
 from human_tracker.core.leg_classifier import LegClassifier, default_model_path
 from human_tracker.core.leg_detector import LegDetector
 from human_tracker.core.leg_params import LegDetectorParams
-
-pytestmark = pytest.mark.skipif(not td.social_sim_available(), reason="social_sim is not importable")
+from tracker_tools.core.sim_scans import SimRun, iter_sim_scans, load_sim_scenario
 
 FOUND_WITHIN = 0.15   # m
 SCORED_RANGE = 3.0    # m
@@ -29,11 +27,11 @@ def detector():
 
 def found_rate(detector, world, robot_start, controller, duration, seeds):
     """Fraction of scored scans in which the person (id 1) is detected, and the scan count."""
-    scenario = dataclasses.replace(td.load_sim_scenario(world, "ld19"), robot_start=robot_start)
+    scenario = dataclasses.replace(load_sim_scenario(world, "ld19"), robot_start=robot_start)
     assert scenario.lidar.num_beams == 450
     found = []
-    items = (item for seed in seeds for item in td.iter_sim_scans(
-        td.SimRun(world, seed, "ld19", False, duration), scenario=scenario, controller=controller))
+    items = (item for seed in seeds for item in iter_sim_scans(
+        SimRun(world, seed, "ld19", False, duration), scenario=scenario, controller=controller))
     for item in items:
         truth = item.legs[item.person_ids == 1].mean(axis=0)
         if item.scan.ranges.size != 450 or np.hypot(*truth) > SCORED_RANGE:

@@ -27,16 +27,16 @@ from pathlib import Path
 from typing import Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
-import yaml
 
 from human_tracker.core.mot_metrics import MotEvaluator, MotSummary
-from human_tracker.core.params import from_mapping
 from human_tracker.core.tracker import CameraView, Tracker
 from human_tracker.core.tracker_params import TrackerParams
 from human_tracker.core.transform_buffer import RigidTransform, transform_batch
 from human_tracker.core.types import SOURCE_CAMERA, SOURCE_LIDAR, DetectionBatch
 from social_sim.core.scenario import Scenario, load_scenario
 from social_sim.core.simulation import Simulation
+from social_common.yaml_files import params_from_yaml_subset
+from tracker_tools.core.sim_scans import leg_scan
 
 #: Frame the trackers run in and the ground truth is given in.
 FIXED_FRAME = "map"
@@ -169,16 +169,6 @@ class ScenarioResult:
     robot_path: List[Tuple[float, float, float]] = field(default_factory=list)
 
 
-def load_params(path: Optional[Union[str, Path]], cls):
-    """Dataclass ``cls`` from the keys of YAML ``path`` it knows (other keys, e.g. node-only ones,
-    ignored; unknown values checked by ``validate``); defaults when ``path`` is None."""
-    if path is None:
-        return cls()
-    data = yaml.safe_load(Path(path).read_text()) or {}
-    names = {f.name for f in dataclasses.fields(cls)}
-    return from_mapping(cls, {k: v for k, v in data.items() if k in names}, str(path))
-
-
 def make_leg_detector(config: Optional[Union[str, Path]] = None
                       ) -> Tuple[LegDetectFn, ModelInfo]:
     """The leg detector core (parameters from ``config``, model from it or the package's own).
@@ -194,20 +184,16 @@ def make_leg_detector(config: Optional[Union[str, Path]] = None
         The model is missing or does not load.
     """
     from human_tracker.core.leg_classifier import LegClassifier, default_model_path
-    from human_tracker.core.leg_detector import LegDetector, Scan as LegScan
+    from human_tracker.core.leg_detector import LegDetector
     from human_tracker.core.leg_params import LegDetectorParams
 
-    params = load_params(config, LegDetectorParams)
+    params = params_from_yaml_subset(LegDetectorParams, config)
     model = Path(params.model_path) if params.model_path else default_model_path()
     detector = LegDetector(params, LegClassifier(model, threads=params.inference_threads))
 
     def detect(scan) -> Optional[DetectionBatch]:
-        n = len(scan.ranges)
-        result = detector.detect(LegScan(
-            ranges=scan.ranges, angle_min=scan.angle_min,
-            angle_max=scan.angle_min + scan.angle_increment * (n - 1),
-            angle_increment=scan.angle_increment, range_min=scan.range_min,
-            range_max=scan.range_max))
+        result = detector.detect(leg_scan(scan.ranges, scan.angle_min, scan.angle_increment,
+                                          scan.range_min, scan.range_max))
         if result.problem is not None:
             return None
         return DetectionBatch(scan.stamp, LASER_FRAME, SOURCE_LIDAR, list(result.people))

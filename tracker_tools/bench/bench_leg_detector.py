@@ -4,8 +4,8 @@
 Replays every scan of a people bag and an empty-room bag of ../shared/data/leg_tracker_training
 through the detector core (the committed ONNX model, one onnxruntime thread) and prints a markdown
 table of the median time per scan (median over the scans of a recording, then over --repeats passes).
-Without the data it falls back to synthetic 768-beam scans (two people and walls) and says so. When
-social_sim is importable it adds a row of simulated LD19 scans (360 deg, 450 beams) of its
+Without the data it falls back to synthetic 768-beam scans (two people and walls) and says so. It adds
+a row of simulated LD19 scans (360 deg, 450 beams) of its
 leg_training_clutter world.
 """
 from __future__ import annotations
@@ -19,17 +19,16 @@ import numpy as np
 from tqdm import tqdm
 
 try:
-    import human_tracker  # noqa: F401 - found through the devel space when built
-except ImportError:  # run straight from the source tree
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
-try:
-    import social_sim  # noqa: F401 - optional; found through the devel space when built
-except ImportError:  # next to human_tracker in the source tree
-    _SIM_SRC = Path(__file__).resolve().parents[2] / "social_sim" / "src"
-    if _SIM_SRC.is_dir():
-        sys.path.insert(0, str(_SIM_SRC))
+    import tracker_tools.core  # noqa: F401 - found through the devel space when built
+except ImportError:  # run straight from the source tree: the packages next to this one
+    sys.path[:0] = [str(Path(__file__).resolve().parents[2] / p / "src")
+                    for p in ("tracker_tools", "human_tracker", "social_sim", "social_common")]
 
-from human_tracker.core import training_data as td
+from human_tracker.core.leg_bags import NEGATIVE_BAG, NEGATIVE_SCAN_TOPICS, POSITIVE_BAGS, POSITIVE_SCAN_TOPIC, read_bag_scans, training_data_available
+from human_tracker.core.leg_data_paths import leg_training_dir
+from human_tracker.core.scan import scan_from_message
+from human_tracker.core.synthetic_scan import render_synthetic_scan
+from tracker_tools.core.sim_scans import SimRun, iter_sim_scans
 from human_tracker.core.leg_classifier import LegClassifier, default_model_path
 from human_tracker.core.leg_detector import LegDetector
 from human_tracker.core.leg_pairing import pair_legs
@@ -41,12 +40,12 @@ TARGET_MS = 3.0
 
 def real_recordings(directory: Path) -> dict:
     """{name: [Scan, ...]} of one people recording and one empty-room recording."""
-    people = td.read_bag_scans(directory / td.POSITIVE_BAGS[0], [td.POSITIVE_SCAN_TOPIC])
-    rooms = td.read_bag_scans(directory / td.NEGATIVE_BAG, [td.NEGATIVE_SCAN_TOPICS[0]])
-    return {f"{td.POSITIVE_BAGS[0]} {td.POSITIVE_SCAN_TOPIC} (people)":
-            [td.scan_from_message(m) for m in people[td.POSITIVE_SCAN_TOPIC]],
-            f"{td.NEGATIVE_BAG} {td.NEGATIVE_SCAN_TOPICS[0]} (cluttered room)":
-            [td.scan_from_message(m) for m in rooms[td.NEGATIVE_SCAN_TOPICS[0]]]}
+    people = read_bag_scans(directory / POSITIVE_BAGS[0], [POSITIVE_SCAN_TOPIC])
+    rooms = read_bag_scans(directory / NEGATIVE_BAG, [NEGATIVE_SCAN_TOPICS[0]])
+    return {f"{POSITIVE_BAGS[0]} {POSITIVE_SCAN_TOPIC} (people)":
+            [scan_from_message(m) for m in people[POSITIVE_SCAN_TOPIC]],
+            f"{NEGATIVE_BAG} {NEGATIVE_SCAN_TOPICS[0]} (cluttered room)":
+            [scan_from_message(m) for m in rooms[NEGATIVE_SCAN_TOPICS[0]]]}
 
 
 def synthetic_recording(n_scans: int) -> dict:
@@ -56,15 +55,15 @@ def synthetic_recording(n_scans: int) -> dict:
     for _ in range(n_scans):
         people = rng.uniform([0.8, -2.0], [4.0, 2.0], size=(2, 2))
         legs = [(x, y + s, 0.06) for x, y in people for s in (-0.12, 0.12)]
-        scans.append(td.render_synthetic_scan(legs, walls, noise_std=0.005, rng=rng))
+        scans.append(render_synthetic_scan(legs, walls, noise_std=0.005, rng=rng))
     return {"synthetic 768-beam scans (real data absent)": scans}
 
 
 def sim_recording(n_scans: int) -> dict:
     """{name: scans} of ``n_scans`` LD19 scans of social_sim's cluttered office (robot standing)."""
-    run = td.SimRun("leg_training_clutter.yaml", seed=1, lidar="ld19", duration=n_scans / 10.0)
+    run = SimRun("leg_training_clutter.yaml", seed=1, lidar="ld19", duration=n_scans / 10.0)
     return {"social_sim leg_training_clutter, LD19 450 beams (6 people)":
-            [item.scan for item in td.iter_sim_scans(run)]}
+            [item.scan for item in iter_sim_scans(run)]}
 
 
 def time_scan(detector: LegDetector, scan) -> np.ndarray:
@@ -84,7 +83,7 @@ def time_scan(detector: LegDetector, scan) -> np.ndarray:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    parser.add_argument("--data", type=Path, default=td.leg_training_dir(),
+    parser.add_argument("--data", type=Path, default=leg_training_dir(),
                         help="directory of the leg_tracker training bags")
     parser.add_argument("--model", type=Path, default=default_model_path(), help="ONNX leg classifier")
     parser.add_argument("--repeats", type=int, default=5, help="passes over every recording")
@@ -95,12 +94,12 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
 
     note = ""
-    if td.training_data_available(args.data):
+    if training_data_available(args.data):
         recordings = real_recordings(args.data)
     else:
         recordings = synthetic_recording(args.synthetic_scans)
         note = f"NOTE: real scans not found in {args.data}; synthetic 768-beam scans used instead."
-    if args.sim_scans > 0 and td.social_sim_available():
+    if args.sim_scans > 0:
         recordings.update(sim_recording(args.sim_scans))
     detector = LegDetector(LegDetectorParams(), LegClassifier(args.model, threads=1))
 
