@@ -38,4 +38,6 @@
   <export>
     <nav_core plugin="${prefix}/nav_core_plugins.xml"/>
   </export>
+  <test_depend>actionlib_msgs</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
 </package>

@@ -25,5 +25,9 @@
   <exec_depend>social_sim</exec_depend>
   <exec_depend>social_layer</exec_depend>
   <exec_depend>dwa_social</exec_depend>
+  <exec_depend>social_common</exec_depend>
+  <exec_depend>actionlib_msgs</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
+  <exec_depend>rosnode</exec_depend>
   <test_depend>rostest</test_depend>
 </package>

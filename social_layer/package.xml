@@ -29,10 +29,13 @@
   <depend condition="$ROS_DISTRO != Debian">costmap_2d</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+  <exec_depend>rospy</exec_depend>
   <test_depend>rospy</test_depend>
 
   <export>
     <social_layer plugin="${prefix}/layer_plugins.xml"/>
     <costmap_2d plugin="${prefix}/costmap_2d_plugins.xml"/>
   </export>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>tf2_msgs</test_depend>
 </package>

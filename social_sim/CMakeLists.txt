@@ -5,7 +5,7 @@ find_package(catkin REQUIRED)
 
 catkin_python_setup()
 
-catkin_package(CATKIN_DEPENDS human_tracker)
+catkin_package(CATKIN_DEPENDS human_tracker social_common)
 
 # Node entry points, scripts and rostest nodes: catkin writes devel-space relays that run them with
 # PYTHON_EXECUTABLE (the project's venv), so `rosrun`/`roslaunch` never pick pyenv's python3.

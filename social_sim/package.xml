@@ -13,6 +13,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>human_tracker</depend>
+  <depend>social_common</depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
@@ -23,4 +24,5 @@
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>move_base_msgs</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>tf2_msgs</test_depend>
 </package>
