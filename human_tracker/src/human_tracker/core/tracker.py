@@ -5,8 +5,9 @@ own stamp: every track is predicted to that stamp with the constant-velocity mod
 associated (Mahalanobis gate + Hungarian) and the matched tracks are updated with that sensor's
 measurement noise. Time never runs backwards inside the filter:
 
-* batches go through a short reorder buffer (``reorder_window`` seconds of stamp time behind the
-  newest stamp seen) and are applied in stamp order, so a camera frame that arrives after a newer
+* batches go through a short reorder buffer (:class:`~human_tracker.core.reorder_buffer.ReorderBuffer`,
+  released ``reorder_window`` seconds of stamp time behind the newest stamp seen) and are applied in
+  stamp order, so a camera frame that arrives after a newer
   scan (MoveNet latency) is still used;
 * a batch older than the last applied stamp all the same is rejected (``out_of_order``, counted in
   :attr:`Tracker.stats`), never used to predict backwards;
@@ -17,6 +18,10 @@ measurement noise. Time never runs backwards inside the filter:
   held batches are applied (``clock_jump_reset``). One badly stamped batch (+-100 s, stamp 0)
   therefore changes nothing, and its stamp never becomes the tracker's time.
 
+The Kalman predict/update goes through one of the two banks of :mod:`human_tracker.core.kalman_bank`
+(``kalman_backend``). :class:`~human_tracker.core.camera_view.CameraView` is re-exported here for
+the existing ``from human_tracker.core.tracker import CameraView``.
+
 A camera batch comes with the :class:`CameraView` of the camera at its stamp; tracks that the LiDAR
 alone has seen, standing inside that view, count a camera miss when the camera does not report
 them, and are rejected as false positives after ``camera_miss_limit`` of them in a row (see
@@ -26,8 +31,6 @@ depth: it could not have seen the person) counts no misses at all, for either se
 from __future__ import annotations
 
 import dataclasses
-import heapq
-import itertools
 import math
 from collections import Counter
 from dataclasses import dataclass
@@ -37,8 +40,11 @@ import numpy as np
 
 from human_tracker.core.association import (assign, gate_threshold, mahalanobis_squared,
                                             mahalanobis_squared_inv)
-from human_tracker.core.motion_model import (DIM_Z, inverse_2x2, predict_in_place, predict_many,
-                                             process_noise, transition_matrix, update_many)
+from human_tracker.core.camera_view import CameraView
+from human_tracker.core.kalman_bank import kalman_bank
+from human_tracker.core.motion_model import (DIM_Z, inverse_2x2, predict_many, process_noise,
+                                             transition_matrix)
+from human_tracker.core.reorder_buffer import ReorderBuffer
 from human_tracker.core.track import REJECTED_CAMERA_FALSE_POSITIVE, Track, TrackState, position_std
 from human_tracker.core.tracker_params import TrackerParams
 from human_tracker.core.types import SOURCE_CAMERA, SOURCE_LIDAR, DetectionBatch
@@ -53,57 +59,6 @@ REJECTED_OFF_TIME_LINE = "off_time_line"
 REJECTED_INVALID_STAMP = "invalid_stamp"
 REJECTED_UNKNOWN_SOURCE = "unknown_source"
 RESET_CLOCK_JUMP = "clock_jump_reset"
-
-
-@dataclass(frozen=True)
-class CameraView:
-    """Where the camera can see a person at one instant, in the tracker's fixed frame.
-
-    Attributes
-    ----------
-    origin : tuple of float
-        Camera position (x, y), m.
-    yaw : float
-        Direction of the optical axis projected on the ground plane, rad.
-    half_fov : float
-        Half of the usable horizontal field of view (edge margin already removed), rad.
-    min_range, max_range : float
-        Horizontal distance band in which the camera is expected to see a person, m.
-    """
-
-    origin: Tuple[float, float]
-    yaw: float
-    half_fov: float
-    min_range: float
-    max_range: float
-
-    @classmethod
-    def from_optical_frame(cls, rotation: np.ndarray, translation: np.ndarray,
-                           params: TrackerParams) -> "CameraView":
-        """View of a camera whose optical frame (z forward, x right) has the given pose.
-
-        Parameters
-        ----------
-        rotation : np.ndarray, shape (3, 3)
-            Rotation optical frame -> fixed frame.
-        translation : np.ndarray, shape (3,)
-            Optical frame origin in the fixed frame, m.
-        params : TrackerParams
-            Supplies FoV, margin and range band.
-        """
-        axis = np.asarray(rotation, dtype=float)[:, 2]          # optical z in the fixed frame
-        return cls(origin=(float(translation[0]), float(translation[1])),
-                   yaw=math.atan2(axis[1], axis[0]),
-                   half_fov=math.radians(params.camera_hfov_deg / 2.0 - params.camera_fov_margin_deg),
-                   min_range=params.camera_min_range, max_range=params.camera_max_range)
-
-    def contains(self, xy: np.ndarray) -> np.ndarray:
-        """Which of the positions ``xy`` (N, 2; m, fixed frame) lie inside the view (bool, N)."""
-        d = np.asarray(xy, dtype=float).reshape(-1, 2) - np.asarray(self.origin)
-        rng = np.hypot(d[:, 0], d[:, 1])
-        bearing = np.arctan2(d[:, 1], d[:, 0]) - self.yaw
-        bearing = (bearing + np.pi) % (2.0 * np.pi) - np.pi
-        return (rng >= self.min_range) & (rng <= self.max_range) & (np.abs(bearing) <= self.half_fov)
 
 
 @dataclass(frozen=True)
@@ -177,8 +132,8 @@ class Tracker:
         self._R = {SOURCE_LIDAR: np.eye(DIM_Z) * params.r_lidar_std ** 2,
                    SOURCE_CAMERA: np.eye(DIM_Z) * params.r_camera_std ** 2}
         self._next_id = 1
-        self._queue: list = []                       # heap of (stamp, seq, batch, view)
-        self._seq = itertools.count()
+        self._bank = kalman_bank(params.kalman_backend)
+        self._buffer = ReorderBuffer()               # (batch, view) by stamp
         self._newest: Optional[float] = None         # newest stamp submitted, s
         self._spare_filters: list = []               # KalmanFilters of deleted tracks, for reuse
         self._jump: list = []                        # off-time-line (batch, view), consecutive
@@ -211,7 +166,7 @@ class Tracker:
         self._newest = stamp if self._newest is None else max(self._newest, stamp)
         if self.params.reorder_window <= 0.0:
             return [self.update(batch, camera_view)]
-        heapq.heappush(self._queue, (stamp, next(self._seq), batch, camera_view))
+        self._buffer.push(stamp, (batch, camera_view))
         return self.flush(self._newest - self.params.reorder_window)
 
     def _on_time_line(self, stamp: float, reference: float) -> bool:
@@ -248,11 +203,7 @@ class Tracker:
 
     def flush(self, until: Optional[float] = None) -> List[UpdateResult]:
         """Apply queued batches with stamp <= ``until`` (s; None: all) in stamp order."""
-        results = []
-        while self._queue and (until is None or self._queue[0][0] <= until):
-            _, _, batch, view = heapq.heappop(self._queue)
-            results.append(self.update(batch, view))
-        return results
+        return [self.update(batch, view) for batch, view in self._buffer.pop_until(until)]
 
     def update(self, batch: DetectionBatch, camera_view: Optional[CameraView] = None
                ) -> UpdateResult:
@@ -316,7 +267,7 @@ class Tracker:
         """Drop every track and queued batch (ids keep counting up, so none is ever reused)."""
         self.stats[f"reset_{reason}"] += 1
         self.tracks = []           # storage rows are simply reused
-        self._queue = []
+        self._buffer.clear()
         self._jump = []
         self.time = None
         self._newest = None
@@ -436,13 +387,7 @@ class Tracker:
         X, P = self._X[:n], self._P[:n]
         dt = stamp - self.time
         Q = process_noise(dt, self.params.sigma_a)
-        if self.params.kalman_backend == "filterpy":
-            F = transition_matrix(dt)
-            for i, t in enumerate(self.tracks):
-                t.predict(F, Q)                      # filterpy rebinds kf.x / kf.P ...
-                t.use_storage(X[i], P[i])            # ... so put them back into the rows
-        else:
-            predict_in_place(X, P, dt, Q)
+        self._bank.predict(self.tracks, X, P, dt, Q)
 
     def _update(self, ti: np.ndarray, di: np.ndarray, z: np.ndarray, R_each: Optional[np.ndarray],
                 S_inv: Optional[np.ndarray], source: int) -> np.ndarray:
@@ -451,16 +396,8 @@ class Tracker:
         Returns the updated states of those tracks, shape (len(ti), 4).
         """
         n = len(self.tracks)
-        X, P = self._X[:n], self._P[:n]
-        if self.params.kalman_backend == "filterpy":
-            for t, d in zip(ti.tolist(), di.tolist()):
-                self.tracks[t].update(z[d], self._R[source] if R_each is None else R_each[d])
-                self.tracks[t].use_storage(X[t], P[t])
-            return X[ti]
-        R = self._R[source] if R_each is None else R_each[di]
-        X[ti], P[ti] = x_new, _ = update_many(X[ti], P[ti], z[di], R,
-                                              None if S_inv is None else S_inv[ti])
-        return x_new
+        return self._bank.update(self.tracks, self._X[:n], self._P[:n], ti, di, z, self._R[source], R_each,
+                                 S_inv)
 
     def _record_misses(self, unmatched: List[int], X: np.ndarray, source: int,
                        view: Optional[CameraView]) -> List[int]:
@@ -502,7 +439,7 @@ class Tracker:
                     self.stats[f"deleted_{reason}"] += 1
         if not dead:
             return
-        if self.params.kalman_backend == "numpy":   # only x, P of these filters were written
+        if self._bank.reuses_filters:              # only x, P of these filters were written
             self._spare_filters.extend(tracks[i].kf for i in dead)
         keep = np.ones(len(tracks), dtype=bool)
         keep[dead] = False
