@@ -9,6 +9,8 @@ A missing or malformed file stops the node with a FATAL line naming the file and
 """
 from __future__ import annotations
 
+from typing import Callable, TypeVar
+
 import rospy
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
@@ -18,18 +20,28 @@ from social_common.params import ParameterError
 from social_common.rotation import quaternion_from_yaw, quaternion_from_yaw_pitch_roll
 from social_eval.core.robot_files import calibration_transform, load_map
 
+T = TypeVar("T")
+
+
+def _load_file_param(node: str, key: str, what: str, load: Callable[[str], T]) -> T:
+    """``load`` of the file named by private parameter ``~key``; FATAL and exit 2 when it is
+    missing (``what`` says what it should be) or the file is refused (the error names file and key)."""
+    try:
+        path = rospy.get_param(f"~{key}")
+    except KeyError:
+        rospy.logfatal(f"{node}: missing private parameter ~{key} ({what})")
+        raise SystemExit(2)
+    try:
+        return load(path)
+    except ParameterError as exc:
+        rospy.logfatal(f"{node}: {exc}")
+        raise SystemExit(2)
+
 
 def calibration_tf_main() -> None:
     """Entry point of ``calibration_tf``."""
     rospy.init_node("calibration_tf")
-    try:
-        tf = calibration_transform(rospy.get_param("~calibration"))
-    except KeyError:
-        rospy.logfatal("calibration_tf: missing private parameter ~calibration (the calibration YAML)")
-        raise SystemExit(2)
-    except ParameterError as exc:
-        rospy.logfatal(f"calibration_tf: {exc}")
-        raise SystemExit(2)
+    tf = _load_file_param("calibration_tf", "calibration", "the calibration YAML", calibration_transform)
     msg = TransformStamped()
     msg.header.stamp = rospy.Time.now()
     msg.header.frame_id = tf.parent_frame
@@ -47,14 +59,7 @@ def calibration_tf_main() -> None:
 def map_publisher_main() -> None:
     """Entry point of ``map_publisher``."""
     rospy.init_node("map_publisher")
-    try:
-        grid = load_map(rospy.get_param("~map"))
-    except KeyError:
-        rospy.logfatal("map_publisher: missing private parameter ~map (a map_server map YAML)")
-        raise SystemExit(2)
-    except ParameterError as exc:
-        rospy.logfatal(f"map_publisher: {exc}")
-        raise SystemExit(2)
+    grid = _load_file_param("map_publisher", "map", "a map_server map YAML", load_map)
     msg = OccupancyGrid()
     msg.header.stamp = rospy.Time.now()
     msg.header.frame_id = str(rospy.get_param("~frame_id", "map"))
