@@ -24,15 +24,17 @@ except ImportError:  # run straight from the source tree: the packages next to t
     sys.path[:0] = [str(Path(__file__).resolve().parents[2] / p / "src")
                     for p in ("tracker_tools", "human_tracker", "social_sim", "social_common")]
 
-from human_tracker.core.leg_bags import NEGATIVE_BAG, NEGATIVE_SCAN_TOPICS, POSITIVE_BAGS, POSITIVE_SCAN_TOPIC, read_bag_scans, training_data_available
-from human_tracker.core.leg_data_paths import leg_training_dir
-from human_tracker.core.scan import scan_from_message
-from human_tracker.core.synthetic_scan import render_synthetic_scan
-from tracker_tools.core.sim_scans import SimRun, iter_sim_scans
+from human_tracker.core.leg_bags import (NEGATIVE_BAG, NEGATIVE_SCAN_TOPICS, POSITIVE_BAGS,
+                                         POSITIVE_SCAN_TOPIC, read_bag_scans,
+                                         training_data_available)
 from human_tracker.core.leg_classifier import LegClassifier, default_model_path
+from human_tracker.core.leg_data_paths import leg_training_dir
 from human_tracker.core.leg_detector import LegDetector
 from human_tracker.core.leg_pairing import pair_legs
 from human_tracker.core.leg_params import LegDetectorParams
+from human_tracker.core.scan import scan_from_message
+from human_tracker.core.synthetic_scan import render_synthetic_scan
+from tracker_tools.core.sim_scans import SimRun, iter_sim_scans
 
 STAGES = ("clustering", "features", "inference", "legs + pairing", "total")
 TARGET_MS = 3.0

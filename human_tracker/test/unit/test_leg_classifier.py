@@ -3,10 +3,10 @@ import numpy as np
 import pytest
 
 from human_tracker.core.leg_bags import iter_labelled_scans, training_data_available
-from human_tracker.core.leg_data_paths import leg_training_dir
-from human_tracker.core.leg_dataset import build_dataset, is_held_out
 from human_tracker.core.leg_classifier import (FEATURE_NAMES_KEY, LegClassifier, LegModelError,
                                                default_model_path)
+from human_tracker.core.leg_data_paths import leg_training_dir
+from human_tracker.core.leg_dataset import build_dataset, is_held_out
 from human_tracker.core.leg_features import FEATURE_NAMES
 from human_tracker.core.leg_params import LegDetectorParams
 

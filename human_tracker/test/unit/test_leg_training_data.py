@@ -8,10 +8,10 @@ from human_tracker.core.synthetic_scan import render_synthetic_scan
 
 def sim_scan(legs, radius, segments=()):
     scan = render_synthetic_scan([(x, y, r) for (x, y), r in zip(legs, radius)], segments,
-                                    noise_std=0.003, rng=np.random.default_rng(2))
+                                 noise_std=0.003, rng=np.random.default_rng(2))
     legs = np.array(legs, dtype=float).reshape(-1, 2)
     return SimScan(scan, legs, np.array(radius, dtype=float), np.ones(len(legs), bool),
-                      np.arange(len(legs)) // 2, "test")
+                   np.arange(len(legs)) // 2, "test")
 
 
 def test_separate_legs_are_positives_and_wall_pieces_are_negatives():

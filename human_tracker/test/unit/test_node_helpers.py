@@ -2,8 +2,8 @@
 names refused at startup."""
 import pytest
 
-from social_common.params import topic_name_problem
 from human_tracker.core.throttle import KindThrottle, counted
+from social_common.params import topic_name_problem
 
 
 def test_kind_throttle_keeps_one_period_per_kind_and_counts_what_it_hid():

@@ -5,8 +5,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from social_common.params import ParameterError, from_mapping
 from human_tracker.core.pose_params import PoseDetectorParams
+from social_common.params import ParameterError, from_mapping
 
 CONFIG = Path(__file__).resolve().parents[3] / "config" / "pose_detector.yaml"
 

@@ -6,10 +6,10 @@ from human_tracker.core import real_leg_evaluation as rle
 from human_tracker.core.leg_bags import LabelledScan, iter_labelled_scans, training_data_available
 from human_tracker.core.leg_data_paths import leg_training_dir
 from human_tracker.core.leg_dataset import is_held_out
-from human_tracker.core.synthetic_scan import render_synthetic_scan
 from human_tracker.core.leg_detector import LegDetector
 from human_tracker.core.leg_features import FEATURE_NAMES
 from human_tracker.core.leg_params import LegDetectorParams
+from human_tracker.core.synthetic_scan import render_synthetic_scan
 
 WIDTH = FEATURE_NAMES.index("projected_width")
 
@@ -25,7 +25,7 @@ class ByWidth:
 def labelled(circles, segments, legs, sequence, index=0, n=1):
     scan = render_synthetic_scan(circles, segments)
     return LabelledScan(scan, None if legs is None else np.array(legs, float).reshape(-1, 2),
-                           sequence, index, n)
+                        sequence, index, n)
 
 
 @pytest.fixture

@@ -5,8 +5,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from social_common.params import ParameterError, from_mapping
 from human_tracker.core.tracker_params import FusionNodeParams, TrackerParams
+from social_common.params import ParameterError, from_mapping
 
 YAML = Path(__file__).resolve().parents[3] / "config" / "fusion.yaml"
 

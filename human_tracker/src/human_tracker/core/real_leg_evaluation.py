@@ -20,9 +20,9 @@ from typing import Callable, Dict, Iterable, List, Optional, Sequence
 
 import numpy as np
 
+from human_tracker.core.cluster_metrics import binary_metrics
 from human_tracker.core.leg_bags import LabelledScan
 from human_tracker.core.leg_dataset import cluster_labels, is_held_out
-from human_tracker.core.cluster_metrics import binary_metrics
 from human_tracker.core.leg_detector import LegDetector
 from human_tracker.core.leg_pairing import pair_legs
 from human_tracker.core.leg_params import LegDetectorParams

@@ -15,8 +15,8 @@ from typing import Dict, List, Tuple
 
 import numpy as np
 
-from social_common.rotation import quaternion_to_matrix
 from human_tracker.core.types import SOURCE_CAMERA, Detection, DetectionBatch
+from social_common.rotation import quaternion_to_matrix
 
 
 class TransformLookupError(LookupError):

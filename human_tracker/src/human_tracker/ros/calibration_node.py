@@ -31,9 +31,9 @@ from sensor_msgs.msg import CameraInfo, Image, LaserScan
 from human_tracker.core.calibration import (CalibrationAccumulator, CalibrationParams, CalibrationResult,
                                             MarkerDetector, OutputPathError, check_output_paths,
                                             front_distance, write_outputs)
-from social_common.params import ParameterError, from_mapping
 from human_tracker.core.throttle import KindThrottle, counted
 from human_tracker.ros.conversions import ImageEncodingError, image_to_numpy
+from social_common.params import ParameterError, from_mapping
 
 #: Private parameters of the node that are not calibration parameters.
 OUTPUT_KEYS = {"output_yaml": "camera_lidar_calibration.yaml", "output_launch": "camera_lidar_tf.launch"}

@@ -29,8 +29,6 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from human_tracker.core.bag_replay import detections_from_msg
-from social_common.params import ParameterError, from_mapping, topic_name_problem
-from social_common.rotation import quaternion_from_yaw
 from human_tracker.core.throttle import KindThrottle, counted
 from human_tracker.core.track import TrackState
 from human_tracker.core.tracker import (REJECTED_OFF_TIME_LINE, RESET_CLOCK_JUMP, CameraView, Tracker,
@@ -39,6 +37,8 @@ from human_tracker.core.tracker_params import FusionNodeParams, TrackerParams
 from human_tracker.core.transform_buffer import RigidTransform, transform_batch
 from human_tracker.core.types import SOURCE_CAMERA, SOURCE_LIDAR
 from human_tracker.msg import Detections, People, Person
+from social_common.params import ParameterError, from_mapping, topic_name_problem
+from social_common.rotation import quaternion_from_yaw
 
 #: Seconds between repeats of the same warning.
 WARN_PERIOD = 5.0

@@ -20,13 +20,13 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from human_tracker.core.leg_classifier import LegClassifier, LegModelError, default_model_path
 from human_tracker.core.leg_detector import LegDetectionResult, LegDetector
-from human_tracker.core.scan import scan_from_message
 from human_tracker.core.leg_params import LegDetectorParams
-from social_common.params import ParameterError, from_mapping, topic_name_problem
+from human_tracker.core.scan import scan_from_message
 from human_tracker.core.throttle import KindThrottle, counted
 from human_tracker.core.types import SOURCE_LIDAR
 from human_tracker.msg import Detection as DetectionMsg
 from human_tracker.msg import Detections
+from social_common.params import ParameterError, from_mapping, topic_name_problem
 
 #: Seconds between repeated warnings about bad scans.
 LOG_THROTTLE_S = 5.0

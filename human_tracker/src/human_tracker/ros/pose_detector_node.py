@@ -40,15 +40,15 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from human_tracker.core.crop_planner import plan_crops
 from human_tracker.core.depth_projection import FrameLocalisation, IntrinsicsError, localise_poses
-from social_common.params import ParameterError, from_mapping, topic_name_problem
-from human_tracker.core.throttle import KindThrottle, counted
 from human_tracker.core.pose_estimator import ModelLoadError, PoseEstimate, PoseEstimator
 from human_tracker.core.pose_params import PoseDetectorParams
-from social_common.rotation import quaternion_to_matrix
+from human_tracker.core.throttle import KindThrottle, counted
 from human_tracker.core.types import SOURCE_CAMERA, DetectionBatch
 from human_tracker.msg import Detections, People
 from human_tracker.ros.conversions import (ImageEncodingError, camera_info_to_intrinsics, detections_to_msg,
                                            image_to_depth, image_to_rgb, numpy_to_image)
+from social_common.params import ParameterError, from_mapping, topic_name_problem
+from social_common.rotation import quaternion_to_matrix
 
 #: Seconds between repeated warnings about the same problem.
 LOG_THROTTLE_S = 5.0

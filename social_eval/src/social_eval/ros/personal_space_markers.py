@@ -16,8 +16,8 @@ from geometry_msgs.msg import Point
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from social_common.params import ParameterError
 from human_tracker.msg import People
+from social_common.params import ParameterError
 from social_eval.core.eval_params import EvalParams, load_eval_params
 from social_eval.core.personal_space import PersonalSpaceParams, contour_polygon, load_personal_space_params
 

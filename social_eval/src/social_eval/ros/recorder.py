@@ -31,9 +31,9 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Float64, UInt32
 
+from human_tracker.msg import People
 from social_common.params import ParameterError
 from social_common.rotation import quaternion_from_yaw, yaw_from_quaternion
-from human_tracker.msg import People
 from social_eval.core.episode import (END_ABORTED, END_COLLISION, END_GOAL, END_SHUTDOWN, END_TIME_LIMIT,
                                       EpisodeInfo, EpisodeTrace, PeopleTable)
 from social_eval.core.eval_params import EvalParams, load_eval_params

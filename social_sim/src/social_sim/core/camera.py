@@ -22,8 +22,8 @@ from typing import List, Tuple
 
 import numpy as np
 
-from social_common.params import require
 from human_tracker.core.types import SOURCE_CAMERA, Detection, DetectionBatch
+from social_common.params import require
 
 from social_common.raycast import ray_circle_distances, ray_segment_distances
 

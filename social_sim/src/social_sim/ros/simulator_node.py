@@ -24,8 +24,8 @@ from pathlib import Path
 import rospy
 import tf2_ros
 from geometry_msgs.msg import PoseStamped, Twist
-from social_common.params import ParameterError, from_mapping
 from human_tracker.msg import Detections, People
+from social_common.params import ParameterError, from_mapping
 from move_base_msgs.msg import MoveBaseActionGoal
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock

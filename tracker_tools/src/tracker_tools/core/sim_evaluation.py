@@ -33,9 +33,9 @@ from human_tracker.core.tracker import CameraView, Tracker
 from human_tracker.core.tracker_params import TrackerParams
 from human_tracker.core.transform_buffer import RigidTransform, transform_batch
 from human_tracker.core.types import SOURCE_CAMERA, SOURCE_LIDAR, DetectionBatch
+from social_common.yaml_files import params_from_yaml_subset
 from social_sim.core.scenario import Scenario, load_scenario
 from social_sim.core.simulation import Simulation
-from social_common.yaml_files import params_from_yaml_subset
 from tracker_tools.core.sim_scans import leg_scan
 
 #: Frame the trackers run in and the ground truth is given in.
