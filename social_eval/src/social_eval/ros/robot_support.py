@@ -9,43 +9,46 @@ A missing or malformed file stops the node with a FATAL line naming the file and
 """
 from __future__ import annotations
 
-import math
+from typing import Callable, TypeVar
 
 import rospy
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import OccupancyGrid
 
-from human_tracker.core.params import ParameterError
+from social_common.params import ParameterError
+from social_common.rotation import quaternion_from_yaw, quaternion_from_yaw_pitch_roll
 from social_eval.core.robot_files import calibration_transform, load_map
 
+T = TypeVar("T")
 
-def _quaternion(yaw: float, pitch: float, roll: float):
-    cy, sy = math.cos(0.5 * yaw), math.sin(0.5 * yaw)
-    cp, sp = math.cos(0.5 * pitch), math.sin(0.5 * pitch)
-    cr, sr = math.cos(0.5 * roll), math.sin(0.5 * roll)
-    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
-            cr * cp * cy + sr * sp * sy)
+
+def _load_file_param(node: str, key: str, what: str, load: Callable[[str], T]) -> T:
+    """``load`` of the file named by private parameter ``~key``; FATAL and exit 2 when it is
+    missing (``what`` says what it should be) or the file is refused (the error names file and key)."""
+    try:
+        path = rospy.get_param(f"~{key}")
+    except KeyError:
+        rospy.logfatal(f"{node}: missing private parameter ~{key} ({what})")
+        raise SystemExit(2)
+    try:
+        return load(path)
+    except ParameterError as exc:
+        rospy.logfatal(f"{node}: {exc}")
+        raise SystemExit(2)
 
 
 def calibration_tf_main() -> None:
     """Entry point of ``calibration_tf``."""
     rospy.init_node("calibration_tf")
-    try:
-        tf = calibration_transform(rospy.get_param("~calibration"))
-    except KeyError:
-        rospy.logfatal("calibration_tf: missing private parameter ~calibration (the calibration YAML)")
-        raise SystemExit(2)
-    except ParameterError as exc:
-        rospy.logfatal(f"calibration_tf: {exc}")
-        raise SystemExit(2)
+    tf = _load_file_param("calibration_tf", "calibration", "the calibration YAML", calibration_transform)
     msg = TransformStamped()
     msg.header.stamp = rospy.Time.now()
     msg.header.frame_id = tf.parent_frame
     msg.child_frame_id = tf.child_frame
     msg.transform.translation.x, msg.transform.translation.y, msg.transform.translation.z = tf.translation
     q = msg.transform.rotation
-    q.x, q.y, q.z, q.w = _quaternion(tf.yaw, tf.pitch, tf.roll)
+    q.x, q.y, q.z, q.w = quaternion_from_yaw_pitch_roll(tf.yaw, tf.pitch, tf.roll)
     broadcaster = tf2_ros.StaticTransformBroadcaster()
     broadcaster.sendTransform(msg)
     rospy.loginfo(f"calibration_tf: {tf.parent_frame} -> {tf.child_frame} at {tf.translation} m, "
@@ -56,14 +59,7 @@ def calibration_tf_main() -> None:
 def map_publisher_main() -> None:
     """Entry point of ``map_publisher``."""
     rospy.init_node("map_publisher")
-    try:
-        grid = load_map(rospy.get_param("~map"))
-    except KeyError:
-        rospy.logfatal("map_publisher: missing private parameter ~map (a map_server map YAML)")
-        raise SystemExit(2)
-    except ParameterError as exc:
-        rospy.logfatal(f"map_publisher: {exc}")
-        raise SystemExit(2)
+    grid = _load_file_param("map_publisher", "map", "a map_server map YAML", load_map)
     msg = OccupancyGrid()
     msg.header.stamp = rospy.Time.now()
     msg.header.frame_id = str(rospy.get_param("~frame_id", "map"))
@@ -71,8 +67,8 @@ def map_publisher_main() -> None:
     msg.info.resolution = grid.resolution
     msg.info.height, msg.info.width = grid.data.shape
     msg.info.origin.position.x, msg.info.origin.position.y = grid.origin[0], grid.origin[1]
-    msg.info.origin.orientation.z = math.sin(0.5 * grid.origin[2])
-    msg.info.origin.orientation.w = math.cos(0.5 * grid.origin[2])
+    o = msg.info.origin.orientation
+    o.x, o.y, o.z, o.w = quaternion_from_yaw(grid.origin[2])
     msg.data = grid.data.reshape(-1).tolist()
     pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
     pub.publish(msg)
