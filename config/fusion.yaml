@@ -13,6 +13,12 @@ min_publish_rate_hz: 5.0
 # tf_timeout: how long a TF lookup may wait for the transform at a batch's stamp before the batch is
 # dropped with a throttled warning. s, [0, 1]. Default 0.05.
 tf_timeout: 0.05
+# legs_timeout: once a `legs` message has arrived, none for this long means the leg detector died or
+# hangs (it publishes one per scan, also when it sees nobody): `people` is then not published (throttled
+# warning) until legs arrive again, so the navigator's people watchdog stops the robot instead of it
+# driving on "nobody here" where only the camera's narrow view is still watched. s, [0, 60] (0 = off).
+# Default 0.5.
+legs_timeout: 0.5
 
 # --- motion and measurement model ------------------------------------------------------------------
 # sigma_a: white-acceleration noise of the constant-velocity model (per axis). m/s^2, > 0. Default 1.0.

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""rostest of the fusion node's wiring: TF, both inputs, People output, empty output, missing TF."""
+"""rostest of the fusion node's wiring: TF, both inputs, People output, empty output, missing TF, and
+no output while the leg detector is silent (legs_timeout)."""
 import math
 import threading
 import unittest
@@ -118,9 +119,18 @@ class FusionNodeTest(unittest.TestCase):
                                  ("id", Marker.TEXT_VIEW_FACING),
                                  ("covariance", Marker.CYLINDER)})
 
-    def test_2_empty_people_is_published_when_nobody_is_left(self):
+    def empty_legs(self, duration):
+        """A live leg detector that sees nobody: empty legs batches at 10 Hz."""
         t0 = rospy.Time.now()
-        rospy.sleep(2.0)        # > max_age (1 s) without detections
+        rate = rospy.Rate(10)
+        while (rospy.Time.now() - t0).to_sec() < duration:
+            self.pub_legs.publish(self.detections(rospy.Time.now(), "laser", LIDAR, []))
+            rate.sleep()
+        return t0
+
+    def test_2_empty_people_is_published_when_nobody_is_left(self):
+        # (before legs_timeout this test sent nothing at all; a live leg detector publishes every scan)
+        t0 = self.empty_legs(2.0)  # > max_age (1 s) without detections
         msgs = self.messages_since(t0)
         self.assertGreaterEqual(len(msgs), 5, "the minimum-rate publisher did not publish")
         self.assertEqual(msgs[-1].people, [])
@@ -134,6 +144,20 @@ class FusionNodeTest(unittest.TestCase):
         rospy.sleep(0.3)
         self.assertTrue(any(m.people for m in self.messages_since(t1)),
                         "tracking did not resume once TF was available")
+
+    def test_4_a_silent_leg_detector_stops_the_people_output_until_it_is_back(self):
+        self.walk(1.0)
+        t_silent = rospy.Time.now()
+        rate = rospy.Rate(5)
+        while (rospy.Time.now() - t_silent).to_sec() < 2.0:  # camera frames only: the leg detector died
+            x = START_X + SPEED * (rospy.Time.now() - t_silent).to_sec()
+            self.pub_cam.publish(self.detections(rospy.Time.now(), "camera_color_optical_frame", CAMERA,
+                                                 [(0.0, 0.5 - 0.9, x - 1.0)]))
+            rate.sleep()
+        late = self.messages_since(t_silent + rospy.Duration(0.5 + 0.3))  # legs_timeout 0.5 s + margin
+        self.assertEqual(late, [], f"{len(late)} People published while no legs arrived for > legs_timeout")
+        t_back = self.empty_legs(1.0)
+        self.assertGreaterEqual(len(self.messages_since(t_back)), 5, "people output did not resume with the legs")
 
 
 if __name__ == "__main__":

@@ -166,11 +166,15 @@ class FusionNodeParams:
         ``people`` is published at least this often (an empty list when nobody), Hz.
     tf_timeout : float
         How long a TF lookup may wait for the transform at a batch's stamp, s.
+    legs_timeout : float
+        Once a ``legs`` message has arrived, none for this long (the leg detector died or hangs) stops
+        the ``people`` output until legs arrive again, s; 0 = off.
     """
 
     fixed_frame: str = "odom"
     min_publish_rate_hz: float = 5.0
     tf_timeout: float = 0.05
+    legs_timeout: float = 0.5
 
     def validate(self) -> None:
         """Raise :class:`ParameterError` naming the first key that is out of range."""
@@ -180,6 +184,8 @@ class FusionNodeParams:
                 f"must be in (0, 1000], got {self.min_publish_rate_hz!r}")
         require(0.0 <= self.tf_timeout <= 1.0, "tf_timeout",
                 f"must be in [0, 1], got {self.tf_timeout!r}")
+        require(0.0 <= self.legs_timeout <= 60.0, "legs_timeout",
+                f"must be in [0, 60], got {self.legs_timeout!r}")
 
 
 __all__ = ["TrackerParams", "FusionNodeParams", "ParameterError", "KALMAN_BACKENDS"]

@@ -9,7 +9,10 @@ Bad input (each kind of problem has its own throttle; every warning names the to
 the throttle hid): a batch stamped 0 (unset header) is dropped; detections farther than
 ``max_detection_range`` from their sensor are dropped; a batch off the tracker's time line is not
 used (logged with its own stamp); a camera frame whose ``coverage`` is ``COVERAGE_PARTIAL`` (no
-usable depth) updates tracks but counts no camera misses. ``people`` is never stamped 0, and while
+usable depth) updates tracks but counts no camera misses. Once ``legs`` has been heard from, its
+silence for ``legs_timeout`` (the leg detector died or hangs) stops the ``people`` output until legs
+arrive again: an empty People means "nobody here", which camera frames alone cannot say outside their
+narrow view; the navigator's people watchdog then stops the robot. ``people`` is never stamped 0, and while
 batches arrive it is stamped on their time line (the minimum-rate timer uses ROS time only once no
 batch has been applied for ``max_future_jump`` seconds).
 """
@@ -135,6 +138,7 @@ class FusionNode:
         self._last_published: Optional[float] = None
         self._last_publish_time = 0.0
         self._last_applied_wall = -math.inf              # time.monotonic() of the last applied batch
+        self._last_legs: Optional[float] = None            # ROS time the last legs message arrived
         self.tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(10.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         self._throttle = KindThrottle(WARN_PERIOD)
@@ -160,6 +164,8 @@ class FusionNode:
 
     def _on_batch(self, msg: Detections, source: int) -> None:
         topic = self.topics[source]
+        if source == SOURCE_LIDAR:
+            self._last_legs = rospy.get_time()           # alive, whatever the batch holds
         batch = detections_from_msg(msg, source)
         if not batch.frame_id:
             self._warn(("empty_frame", source), f"{topic} batch has an empty frame_id: dropped")
@@ -241,7 +247,24 @@ class FusionNode:
             self._last_applied_wall = time.monotonic()
             self._publish(self.tracker.time)
 
+    def _legs_silent(self) -> bool:
+        """The leg detector was heard from and has been silent for longer than legs_timeout (warned)."""
+        timeout, last = self.node_params.legs_timeout, self._last_legs
+        if timeout <= 0.0 or last is None:
+            return False
+        silent = rospy.get_time() - last
+        if silent < 0.0:                                   # ROS time went back: start the count again
+            self._last_legs = rospy.get_time()
+            return False
+        if silent > timeout:
+            self._warn("legs_silent", f"no {self.topics[SOURCE_LIDAR]} for {silent:.2f} s (legs_timeout "
+                                      f"{timeout} s): people not published until the leg detector is back")
+            return True
+        return False
+
     def _publish(self, stamp: float) -> None:
+        if self._legs_silent():
+            return
         if self._last_published is not None and stamp < self._last_published:
             if self._last_published - stamp > self.params.clock_jump_back:
                 self._last_published = None                    # clock jumped back: start over
