@@ -20,16 +20,20 @@
   <arg name="use_pose_detector" default="true" doc="false: run LiDAR-only (no camera, no model)"/>
   <arg name="pose_model" default="" doc="MoveNet ONNX file (overrides model_path of the YAML)"/>
   <arg name="config_dir" default="$(find human_tracker)/../config" doc="directory of the YAMLs"/>
+  <arg name="respawn" default="false" doc="roslaunch respawns the three nodes when they exit (fault injection)"/>
+  <arg name="respawn_delay" default="1.0" doc="wall s before a respawn"/>
   <arg name="machine" default="" doc="roslaunch machine of the three nodes (declared by the includer); empty: local"/>
 
-  <node pkg="human_tracker" type="leg_detector" name="leg_detector" output="screen" machine="$(arg machine)">
+  <node pkg="human_tracker" type="leg_detector" name="leg_detector" output="screen" machine="$(arg machine)"
+        respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(arg config_dir)/leg_detector.yaml"/>
     <remap from="scan" to="$(arg scan_topic)"/>
     <remap from="legs" to="$(arg legs_topic)"/>
   </node>
 
   <node if="$(arg use_pose_detector)" pkg="human_tracker" type="pose_detector" name="pose_detector"
-        output="screen" machine="$(arg machine)">
+        output="screen" machine="$(arg machine)"
+        respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(arg config_dir)/pose_detector.yaml"/>
     <param if="$(eval pose_model != '')" name="model_path" value="$(arg pose_model)"/>
     <remap from="camera/color/image_raw" to="$(arg color_topic)"/>
@@ -40,7 +44,8 @@
     <remap from="people" to="$(arg people_topic)"/>
   </node>
 
-  <node pkg="human_tracker" type="fusion" name="fusion" output="screen" machine="$(arg machine)">
+  <node pkg="human_tracker" type="fusion" name="fusion" output="screen" machine="$(arg machine)"
+        respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(arg config_dir)/fusion.yaml"/>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
     <remap from="legs" to="$(arg legs_topic)"/>

@@ -27,6 +27,11 @@
   <arg name="hold_people_until_goal" default="$(arg rviz)"
        doc="people stand at their start until the first goal (move_base/goal or move_base_simple/goal); their
             script times count from it. Default: on with rviz, off headless (run_scenarios, rostests, soak)"/>
+  <arg name="fault_injection" default="false"
+       doc="true (social_eval's faults, fault_injection.test): the simulator publishes its sensors on sim/raw/{scan,odom,camera_people}
+            and one social_eval fault_relay per topic forwards them to scan, odom, camera_people, so each sensor
+            driver can be killed alone; the relays, leg_detector and fusion respawn (respawn_delay)"/>
+  <arg name="respawn_delay" default="1.0" doc="wall s before a killed respawning node is restarted (fault_injection)"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -38,7 +43,26 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="exit_at_time_limit" value="$(arg exit_at_time_limit)"/>
     <param name="hold_people_until_goal" value="$(arg hold_people_until_goal)"/>
+    <remap if="$(arg fault_injection)" from="scan" to="sim/raw/scan"/>
+    <remap if="$(arg fault_injection)" from="odom" to="sim/raw/odom"/>
+    <remap if="$(arg fault_injection)" from="camera_people" to="sim/raw/camera_people"/>
   </node>
+
+  <!-- Stand-ins for the sensor drivers (LD19, base, camera detector): killable one at a time. -->
+  <group if="$(arg fault_injection)">
+    <node pkg="social_eval" type="fault_relay" name="scan_driver" respawn="true" respawn_delay="$(arg respawn_delay)">
+      <remap from="in" to="sim/raw/scan"/>
+      <remap from="out" to="scan"/>
+    </node>
+    <node pkg="social_eval" type="fault_relay" name="odom_driver" respawn="true" respawn_delay="$(arg respawn_delay)">
+      <remap from="in" to="sim/raw/odom"/>
+      <remap from="out" to="odom"/>
+    </node>
+    <node pkg="social_eval" type="fault_relay" name="camera_driver" respawn="true" respawn_delay="$(arg respawn_delay)">
+      <remap from="in" to="sim/raw/camera_people"/>
+      <remap from="out" to="camera_people"/>
+    </node>
+  </group>
 
   <include if="$(arg use_tracker)" file="$(dirname)/human_tracker.launch">
     <arg name="use_pose_detector" value="false"/>  <!-- the simulator emulates its /camera_people -->
@@ -46,6 +70,8 @@
     <arg name="camera_people_topic" value="camera_people"/>
     <arg name="people_topic" value="people"/>
     <arg name="fixed_frame" value="odom"/>
+    <arg name="respawn" value="$(arg fault_injection)"/>
+    <arg name="respawn_delay" value="$(arg respawn_delay)"/>
   </include>
 
   <include file="$(find social_eval)/launch/social_navigation.launch">
