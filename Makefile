@@ -26,7 +26,7 @@ SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 APT_PACKAGES := $(shell grep -v '^\s*\#' tools/apt-packages.txt | grep -v '^\s*$$')
 APT_GUI_PACKAGES := $(shell grep -v '^\s*\#' tools/apt-packages-gui.txt | grep -v '^\s*$$')
 
-.PHONY: setup setup-apt setup-gui build test demo bench soak suite clean help
+.PHONY: setup setup-apt setup-gui build test demo bench soak suite faults clean help
 .DEFAULT_GOAL := help
 
 help:
@@ -35,6 +35,7 @@ help:
 	@echo "make bench   print the benchmark tables"
 	@echo "make soak    30-minute crowd soak run (SOAK_MINUTES=1 for a check)"
 	@echo "make suite   generated scenario suite, social vs ablation (SUITE=full|quick|dev|smoke, SUITE_JOBS=3)"
+	@echo "make faults  kill and restart sensor drivers, leg detector, fusion mid-episode (FAULTS_ARGS=--help)"
 	@echo "make setup   install Debian packages and the Python venv only"
 	@echo "make build   setup + catkin build (Release)"
 
@@ -103,6 +104,12 @@ SUITE_JOBS ?= 3
 suite: build
 	@set +u; source $(DEVEL)/setup.bash; set -u; source tools/ros_env.sh; rosrun social_eval run_scenarios \
 	  --suite social_eval/suites/$(SUITE).yaml --jobs $(SUITE_JOBS) --out out/suite_$(SUITE)
+
+# Fault injection (not part of `make test`, whose fault_injection.test runs a short subset): every case x
+# SIGINT/SIGKILL x 3 repeats in the running simulated graph; table in out/faults/faults.md.
+FAULTS_ARGS ?=
+faults: build
+	@set +u; source $(DEVEL)/setup.bash; set -u; source tools/ros_env.sh; rosrun social_eval faults $(FAULTS_ARGS)
 
 clean:
 	rm -rf $(BUILD) $(DEVEL) $(STAMPS)
