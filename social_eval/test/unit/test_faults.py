@@ -118,6 +118,8 @@ def test_summary_and_table_over_repeats():
     late = analyse_stop(10.02, recv, stamps, True, 0.5, commands(10.9, 13.2), velocity(10.9), clock(), 0.2)
     runs = [CaseRun("odom", "/odom_driver", "sigkill", m, 1.2, 2.4, 13.0, g, True)
             for m, g in ((good, "resumed"), (good, "aborted: no valid command"), (late, "resumed"))]
+    runs[0].tracks_before, runs[0].tracks_back_sim = 1, 13.4  # the person tracked 0.4 s after the first People
+    runs[1].tracks_before = 2                                   # ... and never again
     assert [r.passed for r in runs] == [True, True, False]
     assert not CaseRun("odom", "/o", "sigint", good, 1.0, 2.0, math.nan, "resumed", True).passed  # never back
     assert not CaseRun("odom", "/o", "sigint", good, 1.0, 2.0, 13.0, "resumed", False).passed  # a node died
@@ -125,8 +127,9 @@ def test_summary_and_table_over_repeats():
     assert len(rows) == 1 and rows[0]["n"] == 3 and rows[0]["passed"] == 2
     assert rows[0]["stop_latency_sim"] == "0.10 [0.10, 0.40]"
     assert rows[0]["goal"] == "aborted 1, resumed 2" and rows[0]["abort_reasons"] == ["no valid command"]
+    assert (rows[0]["tracked_before"], rows[0]["tracked_again"], rows[0]["tracks_back_sim"]) == (2, 1, "0.4")
     table = fault_table(rows, 0.2)
-    assert "| odom | sigkill | 3 | 2/3 |" in table and "(≤ 0.2)" in table
+    assert "| odom | sigkill | 3 | 2/3 |" in table and "(≤ 0.2)" in table and "| 1/2: 0.4 |" in table
     driving = analyse_stop(10.02, recv, stamps, True, 0.5, commands(99.0, 99.0), velocity(99.0), clock(), 0.2)
     camera = CaseRun("camera", "/camera_driver", "sigint", driving, 1.0, 2.0, 13.0, "resumed", True,
                      expect_stop=False)

@@ -334,8 +334,9 @@ def summarise(runs: Sequence[CaseRun]) -> List[dict]:
             "halt_latency_sim": _spread([r.stop.halt_latency_sim for r in rs]),
             "moving_after_deadline": sum(r.stop.moving_after_deadline for r in rs),
             "restart_wall": _spread([r.restart_wall for r in rs], 1),
-            "tracks_back_sim": _spread([r.tracks_back_sim - r.stop.loss_sim if math.isfinite(r.stop.loss_sim)
-                                        else math.nan for r in rs], 1),
+            "tracked_before": sum(r.tracks_before > 0 for r in rs),
+            "tracked_again": sum(r.tracks_before > 0 and math.isfinite(r.tracks_back_sim) for r in rs),
+            "tracks_back_sim": _spread([r.tracks_back_sim - r.node_output_back_sim for r in rs], 1),
             "goal": ", ".join(f"{k} {v}" for k, v in sorted(goals.items())),
             "abort_reasons": aborts,
             "survivors_ok": all(r.survivors_ok for r in rs),
@@ -347,16 +348,19 @@ def fault_table(rows: Sequence[dict], bound: float) -> str:
     """Markdown table of :func:`summarise`'s rows (times: median [min, max] over the N repeats)."""
     head = ("| case | kill | N | pass | input stale | stale → zero cmd_vel, sim s (≤ %g) | same, wall s | "
             "loss → zero cmd_vel, sim s | stale → robot halted, sim s | moving cmds after deadline | "
-            "restart, wall s | people tracked again after loss, sim s | goal | others alive |" % bound)
+            "restart, wall s | person tracked again (of those tracked before), sim s after the first People | goal | "
+            "others alive |" % bound)
     lines = [head, "|" + "---|" * 14]
     for r in rows:
         if r["expect_stop"]:
             stale, moving = f"{r['stale']}/{r['n']}", str(r["moving_after_deadline"])
         else:
             stale, moving = "no navigator input", f"{r['moving_after_deadline']} (kept driving: expected)"
+        tracked = (f"{r['tracked_again']}/{r['tracked_before']}: {r['tracks_back_sim']}" if r.get("tracked_before")
+                   else "-")
         lines.append(f"| {r['case']} | {r['method']} | {r['n']} | {r['passed']}/{r['n']} | {stale} | "
                      f"{r['stop_latency_sim']} | {r['stop_latency_wall']} | {r['loss_to_stop_sim']} | "
-                     f"{r['halt_latency_sim']} | {moving} | {r['restart_wall']} | {r['tracks_back_sim']} | "
+                     f"{r['halt_latency_sim']} | {moving} | {r['restart_wall']} | {tracked} | "
                      f"{r['goal']} | {'yes' if r['survivors_ok'] else 'NO'} |")
     return "\n".join(lines)
 

@@ -248,13 +248,17 @@ def run_case(target: FaultTarget, method: str, monitor: Monitor, goals: GoalDriv
         stamps = list(monitor.stamps[input_topic])
         cmds = list(monitor.cmds)
         velocity = list(monitor.velocity)
-        people_t = list(monitor.recv.get("/people", []))
-        people_n = list(monitor.counts.get("/people", []))
     stop = analyse_stop(t_kill, recv, stamps, target.stamp_based, timeout, cmds, velocity, monitor.clock(), bound,
                         end_sim=rospy.get_time())
     tracks_back = math.nan
     if tracks_before > 0 and "/people" in (target.input_topic, target.node_topic):  # the tracker's recovery
-        after = [t for t, n in zip(people_t, people_n) if t > t_restart and n > 0]
+        def tracked() -> bool:
+            with monitor.lock:
+                return any(t > t_restart and n > 0 for t, n in zip(monitor.recv["/people"], monitor.counts["/people"]))
+        t_wait = rospy.get_time() + resume_wait
+        wait_for(lambda: tracked() or rospy.get_time() > t_wait, 3.0 * resume_wait)
+        with monitor.lock:
+            after = [t for t, n in zip(monitor.recv["/people"], monitor.counts["/people"]) if t > t_restart and n > 0]
         tracks_back = after[0] if after else math.nan
     after_pids = node_pids(caller, exclude=(caller,))
     dead = sorted(n for n, p in before.items() if n != target.node and (after_pids.get(n) is None or after_pids[n] != p))
