@@ -287,6 +287,8 @@ class CaseRun:
     tracks_before: int = 0
     tracks_back_sim: float = math.nan
     expect_stop: bool = True
+    #: raw samples around the kill for a reader of the JSON: cmd_vel (t, v, w) and input arrivals (t, stamp)
+    window: Dict[str, list] = field(default_factory=dict)
 
     @property
     def passed(self) -> bool:
@@ -352,15 +354,16 @@ def fault_table(rows: Sequence[dict], bound: float) -> str:
             "others alive |" % bound)
     lines = [head, "|" + "---|" * 14]
     for r in rows:
+        times = [r[k] for k in ("stop_latency_sim", "stop_latency_wall", "loss_to_stop_sim", "halt_latency_sim")]
         if r["expect_stop"]:
             stale, moving = f"{r['stale']}/{r['n']}", str(r["moving_after_deadline"])
         else:
             stale, moving = "no navigator input", f"{r['moving_after_deadline']} (kept driving: expected)"
+            times = ["-"] * 4
         tracked = (f"{r['tracked_again']}/{r['tracked_before']}: {r['tracks_back_sim']}" if r.get("tracked_before")
                    else "-")
         lines.append(f"| {r['case']} | {r['method']} | {r['n']} | {r['passed']}/{r['n']} | {stale} | "
-                     f"{r['stop_latency_sim']} | {r['stop_latency_wall']} | {r['loss_to_stop_sim']} | "
-                     f"{r['halt_latency_sim']} | {moving} | {r['restart_wall']} | {tracked} | "
+                     f"{times[0]} | {times[1]} | {times[2]} | {times[3]} | {moving} | {r['restart_wall']} | {tracked} | "
                      f"{r['goal']} | {'yes' if r['survivors_ok'] else 'NO'} |")
     return "\n".join(lines)
 

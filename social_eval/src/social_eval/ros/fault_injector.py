@@ -262,8 +262,11 @@ def run_case(target: FaultTarget, method: str, monitor: Monitor, goals: GoalDriv
         tracks_back = after[0] if after else math.nan
     after_pids = node_pids(caller, exclude=(caller,))
     dead = sorted(n for n, p in before.items() if n != target.node and (after_pids.get(n) is None or after_pids[n] != p))
+    w0, w1 = t_kill - 0.5, (stop.stop_sim if math.isfinite(stop.stop_sim) else t_kill + 2.0) + 0.5
+    window = {"cmd_vel": [c for c in cmds if w0 <= c[0] <= w1],
+              "input": [(t, st) for t, st in zip(recv, stamps) if w0 <= t <= w1]}
     run = CaseRun(target.case, target.node, method, stop, restart_wall, restart_sim, back, goal, not dead, dead,
-                  tracks_before, tracks_back, target.expect_stop)
+                  tracks_before, tracks_back, target.expect_stop, window)
     log(f"faults: {target.case} {method}: stale={stop.stale} stop latency {stop.stop_latency_sim:.3f} s sim / "
         f"{stop.stop_latency_wall:.3f} s wall (loss -> stop {stop.loss_to_stop_sim:.3f} s), moving after deadline "
         f"{stop.moving_after_deadline}, restart {restart_wall:.2f} s wall, goal {goal}, dead {dead or 'none'}")
