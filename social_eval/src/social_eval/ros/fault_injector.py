@@ -201,8 +201,9 @@ def run_case(target: FaultTarget, method: str, monitor: Monitor, goals: GoalDriv
     if pid is None:
         raise RuntimeError(f"{target.node} is not running (nodes: {sorted(before)})")
     timeout = float(rospy.get_param(f"/navigator/{target.watchdog_param}", 0.5)) if target.watchdog_param else 0.5
+    tracker_case = "/people" in (target.input_topic, target.node_topic)  # the tracker restarts or loses input
     with monitor.lock:
-        tracks_before = monitor.counts["/people"][-1] if monitor.counts.get("/people") else 0
+        tracks_before = monitor.counts["/people"][-1] if tracker_case and monitor.counts.get("/people") else 0
     t_kill, w_kill = rospy.get_time(), time.monotonic()
     kill(target.node, pid, method)
     log(f"faults: {target.case}: {method} {target.node} (pid {pid}) at t={t_kill:.2f} s")
@@ -251,7 +252,7 @@ def run_case(target: FaultTarget, method: str, monitor: Monitor, goals: GoalDriv
     stop = analyse_stop(t_kill, recv, stamps, target.stamp_based, timeout, cmds, velocity, monitor.clock(), bound,
                         end_sim=rospy.get_time())
     tracks_back = math.nan
-    if tracks_before > 0 and "/people" in (target.input_topic, target.node_topic):  # the tracker's recovery
+    if tracks_before > 0:  # the tracker's recovery
         def tracked() -> bool:
             with monitor.lock:
                 return any(t > t_restart and n > 0 for t, n in zip(monitor.recv["/people"], monitor.counts["/people"]))
