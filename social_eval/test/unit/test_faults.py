@@ -123,6 +123,11 @@ def test_summary_and_table_over_repeats():
     assert [r.passed for r in runs] == [True, True, False]
     assert not CaseRun("odom", "/o", "sigint", good, 1.0, 2.0, math.nan, "resumed", True).passed  # never back
     assert not CaseRun("odom", "/o", "sigint", good, 1.0, 2.0, 13.0, "resumed", False).passed  # a node died
+    starved = CaseRun("people", "/fusion", "sigkill", good, 1.0, 2.0, 13.0, "aborted: x", True,
+                      unconnected=["/navigator"])
+    assert not starved.passed  # a subscriber never reconnected to the restarted node
+    fine = CaseRun("people", "/fusion", "sigkill", good, 1.0, 2.0, 13.0, "resumed", True)
+    assert "| 1/2 (not: /navigator) |" in fault_table(summarise([fine, starved]), 0.2)
     rows = summarise(runs)
     assert len(rows) == 1 and rows[0]["n"] == 3 and rows[0]["passed"] == 2
     assert rows[0]["stop_latency_sim"] == "0.10 [0.10, 0.40]"

@@ -289,13 +289,15 @@ class CaseRun:
     expect_stop: bool = True
     #: raw samples around the kill for a reader of the JSON: cmd_vel (t, v, w) and input arrivals (t, stamp)
     window: Dict[str, list] = field(default_factory=dict)
+    #: subscribers of the node's output that had no connection to the restarted node at the end
+    unconnected: List[str] = field(default_factory=list)
 
     @property
     def passed(self) -> bool:
         ok_stop = self.stop.passed if self.expect_stop else True
         back = math.isfinite(self.node_output_back_sim)
         goal_ok = self.goal in ("resumed", "succeeded") or self.goal.startswith("aborted: ")
-        return ok_stop and back and self.survivors_ok and goal_ok
+        return ok_stop and back and self.survivors_ok and goal_ok and not self.unconnected
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -342,6 +344,8 @@ def summarise(runs: Sequence[CaseRun]) -> List[dict]:
             "goal": ", ".join(f"{k} {v}" for k, v in sorted(goals.items())),
             "abort_reasons": aborts,
             "survivors_ok": all(r.survivors_ok for r in rs),
+            "unconnected": sorted({n for r in rs for n in r.unconnected}),
+            "reconnected": sum(not r.unconnected for r in rs),
         })
     return rows
 
@@ -350,9 +354,9 @@ def fault_table(rows: Sequence[dict], bound: float) -> str:
     """Markdown table of :func:`summarise`'s rows (times: median [min, max] over the N repeats)."""
     head = ("| case | kill | N | pass | input stale | stale → zero cmd_vel, sim s (≤ %g) | same, wall s | "
             "loss → zero cmd_vel, sim s | stale → robot halted, sim s | moving cmds after deadline | "
-            "restart, wall s | person tracked again (of those tracked before), sim s after the first People | goal | "
+            "restart, wall s | subscribers reconnected | person tracked again (of those tracked before), sim s after the first People | goal | "
             "others alive |" % bound)
-    lines = [head, "|" + "---|" * 14]
+    lines = [head, "|" + "---|" * 15]
     for r in rows:
         times = [r[k] for k in ("stop_latency_sim", "stop_latency_wall", "loss_to_stop_sim", "halt_latency_sim")]
         if r["expect_stop"]:
@@ -360,10 +364,12 @@ def fault_table(rows: Sequence[dict], bound: float) -> str:
         else:
             stale, moving = "no navigator input", f"{r['moving_after_deadline']} (kept driving: expected)"
             times = ["-"] * 4
+        reconnected = f"{r['reconnected']}/{r['n']}" + (f" (not: {', '.join(r['unconnected'])})" if r["unconnected"] else "")
         tracked = (f"{r['tracked_again']}/{r['tracked_before']}: {r['tracks_back_sim']}" if r.get("tracked_before")
                    else "-")
         lines.append(f"| {r['case']} | {r['method']} | {r['n']} | {r['passed']}/{r['n']} | {stale} | "
-                     f"{times[0]} | {times[1]} | {times[2]} | {times[3]} | {moving} | {r['restart_wall']} | {tracked} | "
+                     f"{times[0]} | {times[1]} | {times[2]} | {times[3]} | {moving} | {r['restart_wall']} | {reconnected} | "
+                     f"{tracked} | "
                      f"{r['goal']} | {'yes' if r['survivors_ok'] else 'NO'} |")
     return "\n".join(lines)
 

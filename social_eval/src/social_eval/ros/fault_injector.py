@@ -32,7 +32,7 @@ from sensor_msgs.msg import LaserScan
 
 from human_tracker.msg import Detections, People
 from social_eval.core.faults import CaseRun, Clock, FaultTarget, analyse_stop, first_after, is_zero
-from social_eval.ros.graph import node_pid, node_pids
+from social_eval.ros.graph import node_pid, node_pids, unconnected_subscribers
 
 #: Message type of every topic the monitor can watch.
 TOPIC_TYPES = {"/odom": Odometry, "/scan": LaserScan, "/people": People, "/legs": Detections,
@@ -261,14 +261,23 @@ def run_case(target: FaultTarget, method: str, monitor: Monitor, goals: GoalDriv
         with monitor.lock:
             after = [t for t, n in zip(monitor.recv["/people"], monitor.counts["/people"]) if t > t_restart and n > 0]
         tracks_back = after[0] if after else math.nan
+    # every subscriber of the restarted node's output connected to it again (a subscriber that silently
+    # stays without the new publisher would starve for good)
+    unconnected: List[str] = []
+
+    def all_connected() -> bool:
+        unconnected[:] = unconnected_subscribers(target.node_topic, target.node, caller)
+        return not unconnected
+    wait_for(all_connected, 5.0, period=0.5)
     after_pids = node_pids(caller, exclude=(caller,))
     dead = sorted(n for n, p in before.items() if n != target.node and (after_pids.get(n) is None or after_pids[n] != p))
     w0, w1 = t_kill - 0.5, (stop.stop_sim if math.isfinite(stop.stop_sim) else t_kill + 2.0) + 0.5
     window = {"cmd_vel": [c for c in cmds if w0 <= c[0] <= w1],
               "input": [(t, st) for t, st in zip(recv, stamps) if w0 <= t <= w1]}
     run = CaseRun(target.case, target.node, method, stop, restart_wall, restart_sim, back, goal, not dead, dead,
-                  tracks_before, tracks_back, target.expect_stop, window)
+                  tracks_before, tracks_back, target.expect_stop, window, unconnected)
     log(f"faults: {target.case} {method}: stale={stop.stale} stop latency {stop.stop_latency_sim:.3f} s sim / "
         f"{stop.stop_latency_wall:.3f} s wall (loss -> stop {stop.loss_to_stop_sim:.3f} s), moving after deadline "
-        f"{stop.moving_after_deadline}, restart {restart_wall:.2f} s wall, goal {goal}, dead {dead or 'none'}")
+        f"{stop.moving_after_deadline}, restart {restart_wall:.2f} s wall, goal {goal}, dead {dead or 'none'}, "
+        f"not reconnected to it: {unconnected or 'none'}")
     return run

@@ -35,3 +35,31 @@ def node_names(exclude: tuple = ()) -> List[str]:
 def node_pids(caller: str, exclude: tuple = ()) -> Dict[str, Optional[int]]:
     """pid of every registered node (None = registered but not answering)."""
     return {n: node_pid(n, caller) for n in node_names(exclude)}
+
+
+def unconnected_subscribers(topic: str, publisher: str, caller: str) -> List[str]:
+    """Subscribers of ``topic`` (per the master) without a live inbound connection from ``publisher``.
+
+    Each subscriber's XML-RPC ``getBusInfo`` lists its connections (roscpp and rospy give the
+    publisher's XML-RPC URI as the destination of an inbound one). A node that does not answer counts
+    as unconnected. Empty when ``publisher`` is not registered.
+    """
+    master = rosgraph.Master(caller)
+    try:
+        pub_api = master.lookupNode(publisher)
+        _, subs, _ = master.getSystemState()
+    except (OSError, rosgraph.MasterError):
+        return []
+    names = next((nodes for t, nodes in subs if t == topic), [])
+    missing = []
+    for name in names:
+        try:
+            code, _, info = xmlrpc.client.ServerProxy(master.lookupNode(name)).getBusInfo(caller)
+        except (OSError, xmlrpc.client.Error, rosgraph.MasterError):
+            missing.append(name)
+            continue
+        ok = code == 1 and any(len(c) >= 6 and c[4] == topic and c[2] == "i" and c[1] == pub_api and c[5]
+                               for c in info)
+        if not ok:
+            missing.append(name)
+    return sorted(missing)
