@@ -6,7 +6,8 @@ import os
 import pytest
 
 from social_eval.core.faults import (SIM_TARGETS, CaseRun, Clock, LeakLimits, LeakRow, ProcStats, analyse_stop,
-                                     fault_table, input_gap, leak_rows, leak_table, read_proc_stats, summarise)
+                                     fault_table, input_gap, leak_rows, leak_table, max_command_gap, read_proc_stats,
+                                     summarise)
 
 DT = 0.05  # the simulator's step
 
@@ -149,3 +150,11 @@ def test_the_sim_targets_name_the_navigators_watchdog_parameters():
     assert by_case["scan"].watchdog_param == "scan_timeout" and by_case["scan"].stamp_based
     assert by_case["people"].watchdog_param == "people_watchdog_timeout" and not by_case["people"].stamp_based
     assert not by_case["camera"].expect_stop and by_case["leg_detector"].expect_stop
+
+
+def test_the_longest_command_gap_shows_a_starved_navigator():
+    cmds = commands(99.0, 99.0)  # every 0.1 s
+    assert max_command_gap(cmds, 10.0, 12.0) == pytest.approx(0.1)
+    starved = [c for c in cmds if not 11.2 < c[0] < 11.6]
+    assert max_command_gap(starved, 10.0, 12.0) == pytest.approx(0.4)
+    assert max_command_gap(cmds, 50.0, 60.0) == 0.0

@@ -291,6 +291,8 @@ class CaseRun:
     window: Dict[str, list] = field(default_factory=dict)
     #: subscribers of the node's output that had no connection to the restarted node at the end
     unconnected: List[str] = field(default_factory=list)
+    #: longest cmd_vel gap around the stale instant (:func:`max_command_gap`), simulated s
+    cmd_gap_sim: float = math.nan
 
     @property
     def passed(self) -> bool:
@@ -337,6 +339,7 @@ def summarise(runs: Sequence[CaseRun]) -> List[dict]:
             "loss_to_stop_sim": _spread([r.stop.loss_to_stop_sim for r in rs]),
             "halt_latency_sim": _spread([r.stop.halt_latency_sim for r in rs]),
             "moving_after_deadline": sum(r.stop.moving_after_deadline for r in rs),
+            "cmd_gap_sim": _spread([r.cmd_gap_sim for r in rs]),
             "restart_wall": _spread([r.restart_wall for r in rs], 1),
             "tracked_before": sum(r.tracks_before > 0 for r in rs),
             "tracked_again": sum(r.tracks_before > 0 and math.isfinite(r.tracks_back_sim) for r in rs),
@@ -353,22 +356,24 @@ def summarise(runs: Sequence[CaseRun]) -> List[dict]:
 def fault_table(rows: Sequence[dict], bound: float) -> str:
     """Markdown table of :func:`summarise`'s rows (times: median [min, max] over the N repeats)."""
     head = ("| case | kill | N | pass | input stale | stale → zero cmd_vel, sim s (≤ %g) | same, wall s | "
-            "loss → zero cmd_vel, sim s | stale → robot halted, sim s | moving cmds after deadline | "
+            "loss → zero cmd_vel, sim s | stale → robot halted, sim s | longest cmd_vel gap near stale, sim s | "
+            "moving cmds after deadline | "
             "restart, wall s | subscribers reconnected | person tracked again (of those tracked before), sim s after the first People | goal | "
             "others alive |" % bound)
-    lines = [head, "|" + "---|" * 15]
+    lines = [head, "|" + "---|" * 16]
     for r in rows:
-        times = [r[k] for k in ("stop_latency_sim", "stop_latency_wall", "loss_to_stop_sim", "halt_latency_sim")]
+        times = [r[k] for k in ("stop_latency_sim", "stop_latency_wall", "loss_to_stop_sim", "halt_latency_sim",
+                                "cmd_gap_sim")]
         if r["expect_stop"]:
             stale, moving = f"{r['stale']}/{r['n']}", str(r["moving_after_deadline"])
         else:
             stale, moving = "no navigator input", f"{r['moving_after_deadline']} (kept driving: expected)"
-            times = ["-"] * 4
+            times = ["-"] * 5
         reconnected = f"{r['reconnected']}/{r['n']}" + (f" (not: {', '.join(r['unconnected'])})" if r["unconnected"] else "")
         tracked = (f"{r['tracked_again']}/{r['tracked_before']}: {r['tracks_back_sim']}" if r.get("tracked_before")
                    else "-")
         lines.append(f"| {r['case']} | {r['method']} | {r['n']} | {r['passed']}/{r['n']} | {stale} | "
-                     f"{times[0]} | {times[1]} | {times[2]} | {times[3]} | {moving} | {r['restart_wall']} | {reconnected} | "
+                     f"{times[0]} | {times[1]} | {times[2]} | {times[3]} | {times[4]} | {moving} | {r['restart_wall']} | {reconnected} | "
                      f"{tracked} | "
                      f"{r['goal']} | {'yes' if r['survivors_ok'] else 'NO'} |")
     return "\n".join(lines)
@@ -419,3 +424,14 @@ def leak_rows(snapshots: Sequence[Dict[str, Tuple[int, ProcStats]]], kills_betwe
             pid, before = snapshots[i][name]
             rows.append(LeakRow(name, pid, before, snapshots[j][name][1], cycles))
     return rows
+
+
+def max_command_gap(cmds: Sequence[Tuple[float, float, float]], t0: float, t1: float) -> float:
+    """Longest time between consecutive cmd_vel arrivals within [t0, t1] (simulated s; 0 with < 2).
+
+    The navigator publishes a command every control cycle, so a gap much longer than its period means
+    it did not get the CPU (the simulator's clock runs on regardless): a stop latency measured then
+    says more about the machine's load than about the watchdog.
+    """
+    t = [c[0] for c in cmds if t0 <= c[0] <= t1]
+    return float(max(np.diff(t))) if len(t) >= 2 else 0.0

@@ -31,7 +31,7 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import LaserScan
 
 from human_tracker.msg import Detections, People
-from social_eval.core.faults import CaseRun, Clock, FaultTarget, analyse_stop, first_after, is_zero
+from social_eval.core.faults import CaseRun, Clock, FaultTarget, analyse_stop, first_after, is_zero, max_command_gap
 from social_eval.ros.graph import node_pid, node_pids, unconnected_subscribers
 
 #: Message type of every topic the monitor can watch.
@@ -275,7 +275,8 @@ def run_case(target: FaultTarget, method: str, monitor: Monitor, goals: GoalDriv
     window = {"cmd_vel": [c for c in cmds if w0 <= c[0] <= w1],
               "input": [(t, st) for t, st in zip(recv, stamps) if w0 <= t <= w1]}
     run = CaseRun(target.case, target.node, method, stop, restart_wall, restart_sim, back, goal, not dead, dead,
-                  tracks_before, tracks_back, target.expect_stop, window, unconnected)
+                  tracks_before, tracks_back, target.expect_stop, window, unconnected,
+                  max_command_gap(cmds, stop.stale_sim - bound, stop.stale_sim + 2 * bound))
     log(f"faults: {target.case} {method}: stale={stop.stale} stop latency {stop.stop_latency_sim:.3f} s sim / "
         f"{stop.stop_latency_wall:.3f} s wall (loss -> stop {stop.loss_to_stop_sim:.3f} s), moving after deadline "
         f"{stop.moving_after_deadline}, restart {restart_wall:.2f} s wall, goal {goal}, dead {dead or 'none'}, "
