@@ -40,7 +40,8 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 add_library(social_layer_ros
   src/ros/costmap_host.cpp
   src/ros/parameters.cpp
-  src/ros/people_conversion.cpp)
+  src/ros/people_conversion.cpp
+  src/ros/social_layer_reconfigure.cpp)
 target_link_libraries(social_layer_ros social_layer_core ${catkin_LIBRARIES})
 add_dependencies(social_layer_ros ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
@@ -98,9 +99,24 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(social_layer_${name} social_layer_core ${GTEST_MAIN_LIBRARIES})
     target_compile_definitions(social_layer_${name} PRIVATE SOCIAL_NAV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config")
   endforeach()
+  # ROS glue unit tests: gtest against social_layer_ros (roscpp linked, no ROS master: TF through a
+  # hand-filled buffer, the generated reconfigure Config classes).
+  file(GLOB SOCIAL_LAYER_GLUE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_glue/test_*.cpp)
+  foreach(t ${SOCIAL_LAYER_GLUE_TESTS})
+    get_filename_component(name ${t} NAME_WE)
+    catkin_add_gtest(social_layer_glue_${name} ${t})
+    target_link_libraries(social_layer_glue_${name} social_layer_ros social_layer_core ${catkin_LIBRARIES}
+                          ${GTEST_MAIN_LIBRARIES})
+    add_dependencies(social_layer_glue_${name} ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
+  endforeach()
   find_package(rostest REQUIRED)
+  # The C++ rostest node of costmap_host_stress.test (CostmapHost's accessors under concurrency).
+  add_executable(social_layer_costmap_host_stress EXCLUDE_FROM_ALL test/ros/test_costmap_host_stress.cpp)
+  target_link_libraries(social_layer_costmap_host_stress social_layer_ros ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  target_include_directories(social_layer_costmap_host_stress PRIVATE ${GTEST_INCLUDE_DIRS})
+  add_dependencies(tests social_layer_costmap_host_stress)
   file(GLOB SOCIAL_LAYER_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*.test)
   foreach(t ${SOCIAL_LAYER_ROSTESTS})
-    add_rostest(${t} DEPENDENCIES costmap_node social_layer_plugins)
+    add_rostest(${t} DEPENDENCIES costmap_node social_layer_plugins social_layer_costmap_host_stress)
   endforeach()
 endif()

@@ -1,8 +1,10 @@
 // costmap_2d::Layer adapter of the social layer, built only where costmap_2d exists (ROS Noetic):
-// type "social_layer::Costmap2DSocialLayer". Thin by design: parameters, the People subscription and TF
-// here; bounds, expiry and rendering are the very same core::SocialLayer the project's own host runs,
-// drawing into costmap_2d's master grid through a GridView (no copy of the grid, no second copy of the
-// personal-space code). Written against the Noetic costmap_2d headers (tf2_ros::Buffer* tf_).
+// type "social_layer::Costmap2DSocialLayer". Only what costmap_2d forces on it lives here: the Layer
+// overrides, enabled_/current_, the master grid as a GridView (gridViewOf, no copy). Parameters
+// (loadSocialLayerParams), people in the costmap frame (peopleInFrame: TF at the stamp, latest as a
+// fallback, NaN skipped, throttled warnings), dynamic_reconfigure (SocialLayerReconfigure) and the
+// rendering (core::SocialLayer) are the very code the project's own host runs and tests.
+// Written against the Noetic costmap_2d headers (tf2_ros::Buffer* tf_).
 #include <memory>
 
 #include <costmap_2d/costmap_2d.h>
@@ -13,8 +15,10 @@
 #include <ros/ros.h>
 
 #include "social_layer/core/social_layer.h"
+#include "social_layer/ros/costmap_2d_grid_view.h"
 #include "social_layer/ros/parameters.h"
 #include "social_layer/ros/people_conversion.h"
+#include "social_layer/ros/social_layer_reconfigure.h"
 
 namespace social_layer
 {
@@ -25,9 +29,11 @@ public:
   {
     ros::NodeHandle nh("~/" + name_);
     core::SocialLayerParams p;
+    std::string topic;
     try
     {
       p = loadSocialLayerParams(nh);
+      topic = params::getTopic(nh, "people_topic", "people");
     }
     catch (const std::invalid_argument& e)
     {
@@ -38,22 +44,16 @@ public:
       return;
     }
     core_ = std::make_unique<core::SocialLayer>(p, [] { return ros::Time::now().toSec(); });
+    problems_ = std::make_unique<PeopleProblems>(name_);
     // costmap_2d skips layers whose enabled_ stays false.
     enabled_ = params::getBool(nh, "enabled", true);
     current_ = true;
-    std::string topic;
-    try
-    {
-      topic = params::getTopic(nh, "people_topic", "people");
-    }
-    catch (const std::invalid_argument& e)
-    {
-      ROS_FATAL("%s: %s; the social layer is DISABLED", name_.c_str(), e.what());
-      enabled_ = false;
-      current_ = false;
-      return;
-    }
     sub_ = nh.subscribe(topic, 5, &Costmap2DSocialLayer::onPeople, this);
+    reconfigure_ = std::make_unique<SocialLayerReconfigure>(nh, p, enabled_, name_,
+                                                            [this](const core::SocialLayerParams& q, bool enabled) {
+                                                              core_->setParams(q);
+                                                              enabled_ = enabled;
+                                                            });
   }
 
   void updateBounds(double robot_x, double robot_y, double robot_yaw, double* min_x, double* min_y, double* max_x,
@@ -73,13 +73,7 @@ public:
   {
     if (!enabled_ || !core_)
       return;
-    core::GridView view;
-    view.data = master_grid.getCharMap();
-    view.size_x = master_grid.getSizeInCellsX();
-    view.size_y = master_grid.getSizeInCellsY();
-    view.resolution = master_grid.getResolution();
-    view.origin_x = master_grid.getOriginX();
-    view.origin_y = master_grid.getOriginY();
+    core::GridView view = gridViewOf(master_grid);
     core_->renderInto(view, core::CellWindow{ min_i, min_j, max_i, max_j });
   }
 
@@ -93,26 +87,19 @@ private:
   void onPeople(const human_tracker::People::ConstPtr& msg)
   {
     const std::string global = layered_costmap_->getGlobalFrameID();
-    geometry_msgs::TransformStamped t;
-    try
-    {
-      t = tf_->lookupTransform(global, msg->header.frame_id, msg->header.stamp, ros::Duration(0.05));
-    }
-    catch (const tf2::TransformException& e)
-    {
-      ROS_WARN_THROTTLE(2.0, "%s: dropping people: no transform %s -> %s: %s", name_.c_str(),
-                        msg->header.frame_id.c_str(), global.c_str(), e.what());
+    const PeopleInFrame in = peopleInFrame(*tf_, *msg, global, ros::Time::now());
+    problems_->report(in, global);
+    if (!in.ok())
       return;
-    }
-    const core::PeopleUpdate u = core_->setPeople(toPersonStates(*msg, t), msg->header.stamp.toSec());
-    if (u.skipped_non_finite > 0)
-      ROS_WARN_THROTTLE(2.0, "%s: skipped %zu people with NaN/inf values", name_.c_str(), u.skipped_non_finite);
+    const core::PeopleUpdate u = core_->setPeople(in.people, in.stamp.toSec());
     if (u.skipped_too_fast > 0)
       ROS_WARN_THROTTLE(2.0, "%s: skipped %zu implausible people faster than max_person_speed", name_.c_str(),
                         u.skipped_too_fast);
   }
 
   std::unique_ptr<core::SocialLayer> core_;
+  std::unique_ptr<PeopleProblems> problems_;
+  std::unique_ptr<SocialLayerReconfigure> reconfigure_;
   ros::Subscriber sub_;
   std::size_t reported_too_far_ = 0;
 };

@@ -5,6 +5,7 @@
 
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/LinearMath/Transform.h>
+#include <tf2/exceptions.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include "social_layer/ros/parameters.h"
@@ -12,10 +13,10 @@
 namespace social_layer
 {
 std::vector<core::PersonState> toPersonStates(const human_tracker::People& people,
-                                              const geometry_msgs::TransformStamped& people_to_costmap)
+                                              const geometry_msgs::TransformStamped& people_to_target)
 {
   tf2::Transform t;
-  tf2::fromMsg(people_to_costmap.transform, t);
+  tf2::fromMsg(people_to_target.transform, t);
   const tf2::Matrix3x3 rot(t.getRotation());
   std::vector<core::PersonState> out;
   out.reserve(people.people.size());
@@ -26,6 +27,72 @@ std::vector<core::PersonState> toPersonStates(const human_tracker::People& peopl
     out.push_back(core::PersonState{ pos.x(), pos.y(), vel.x(), vel.y() });
   }
   return out;
+}
+
+PeopleInFrame peopleInFrame(const tf2_ros::BufferInterface& tf, const human_tracker::People& msg,
+                            const std::string& target_frame, const ros::Time& now, const ros::Duration& timeout)
+{
+  PeopleInFrame out;
+  out.received = msg.people.size();
+  out.stamp = msg.header.stamp.isZero() ? now : msg.header.stamp;
+  out.frame = msg.header.frame_id.empty() ? target_frame : msg.header.frame_id;
+  geometry_msgs::TransformStamped t;
+  try
+  {
+    t = tf.lookupTransform(target_frame, out.frame, out.stamp, timeout);
+    out.transform = PeopleInFrame::Transform::kAtStamp;
+  }
+  catch (const tf2::TransformException& e)
+  {
+    out.error = e.what();
+    try
+    {
+      t = tf.lookupTransform(target_frame, out.frame, ros::Time(0), ros::Duration(0.0));
+      out.transform = PeopleInFrame::Transform::kLatest;
+    }
+    catch (const tf2::TransformException& e2)
+    {
+      out.error = e2.what();
+      out.transform = PeopleInFrame::Transform::kNone;
+      return out;
+    }
+  }
+  std::vector<core::PersonState> all = toPersonStates(msg, t);
+  out.people.reserve(all.size());
+  for (const core::PersonState& p : all)
+  {
+    if (p.finite())
+      out.people.push_back(p);
+    else
+      ++out.skipped_non_finite;
+  }
+  return out;
+}
+
+void PeopleProblems::report(const PeopleInFrame& in, const std::string& target_frame)
+{
+  const double now = ros::WallTime::now().toSec();
+  if (in.transform == PeopleInFrame::Transform::kLatest)
+  {
+    const auto r = counter_.count("tf_latest", now);
+    if (r.due)
+      ROS_WARN("%s: no transform %s -> %s at the people stamp (%s); using the latest one (%zu times)", host_.c_str(),
+               in.frame.c_str(), target_frame.c_str(), in.error.c_str(), r.total);
+  }
+  else if (in.transform == PeopleInFrame::Transform::kNone)
+  {
+    const auto r = counter_.count("tf_missing", now);
+    if (r.due)
+      ROS_WARN("%s: dropping %zu people: no transform %s -> %s: %s (%zu messages dropped)", host_.c_str(), in.received,
+               in.frame.c_str(), target_frame.c_str(), in.error.c_str(), r.total);
+  }
+  if (in.skipped_non_finite > 0)
+  {
+    const auto r = counter_.count("non_finite", now, in.skipped_non_finite);
+    if (r.due)
+      ROS_WARN("%s: skipped %zu people with NaN/inf position or velocity (%zu since the last warning, %zu in all)",
+               host_.c_str(), in.skipped_non_finite, r.since_last, r.total);
+  }
 }
 
 core::SocialLayerParams loadSocialLayerParams(const ros::NodeHandle& nh)

@@ -1,20 +1,19 @@
 // social_layer::SocialLayer plugin: glue between human_tracker/People and the core social layer.
-// Subscribes `people_topic`, transforms positions and velocities into the costmap frame by TF at the
-// message stamp (latest transform as a fallback, with a warning), and serves dynamic_reconfigure.
+// Subscribes `people_topic`, brings people into the costmap frame (peopleInFrame: TF at the message
+// stamp, latest transform as a fallback, NaN skipped) and serves dynamic_reconfigure (SocialLayerReconfigure).
 // Warnings are throttled per problem kind and per layer instance (core::ProblemCounter), with counts.
 #include <memory>
 #include <mutex>
 
-#include <dynamic_reconfigure/server.h>
 #include <human_tracker/People.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "social_layer/SocialLayerConfig.h"
 #include "social_layer/core/problem_counter.h"
 #include "social_layer/core/social_layer.h"
 #include "social_layer/ros/layer_plugin.h"
 #include "social_layer/ros/parameters.h"
 #include "social_layer/ros/people_conversion.h"
+#include "social_layer/ros/social_layer_reconfigure.h"
 
 namespace social_layer
 {
@@ -31,6 +30,7 @@ protected:
                              "body_radius", "max_person_range", "max_person_speed" },
                       {});
     const core::SocialLayerParams p = loadSocialLayerParams(nh_);
+    people_problems_ = std::make_unique<PeopleProblems>(name_);
     core_ = std::make_shared<core::SocialLayer>(p, [] { return ros::Time::now().toSec(); });
     core_->setEnabled(params::getBool(nh_, "enabled", true));
     const std::string topic = params::getTopic(nh_, "people_topic", "people");
@@ -38,88 +38,21 @@ protected:
     ROS_INFO("%s: personal space of people on %s (keep_time %.2f s)", name_.c_str(),
              context_.costmap_nh.resolveName(topic).c_str(), p.keep_time);
 
-    server_ = std::make_unique<dynamic_reconfigure::Server<SocialLayerConfig>>(reconfigure_mutex_, nh_);
-    SocialLayerConfig initial;
-    initial.enabled = core_->enabled();
-    initial.amplitude = p.personal_space.amplitude;
-    initial.cutoff = p.personal_space.cutoff;
-    initial.sigma_static = p.personal_space.sigma_static;
-    initial.static_speed_threshold = p.personal_space.static_speed_threshold;
-    initial.velocity_scale = p.personal_space.velocity_scale;
-    initial.sigma_min = p.personal_space.sigma_min;
-    initial.side_ratio = p.personal_space.side_ratio;
-    initial.rear_ratio = p.personal_space.rear_ratio;
-    initial.body_radius = p.personal_space.body_radius;
-    initial.keep_time = p.keep_time;
-    initial.max_person_range = p.max_person_range;
-    initial.max_person_speed = p.max_person_speed;
-    server_->updateConfig(initial);
-    server_->setCallback([this](SocialLayerConfig& c, uint32_t) { onReconfigure(c); });
+    reconfigure_ = std::make_unique<SocialLayerReconfigure>(
+        nh_, p, core_->enabled(), name_, [this](const core::SocialLayerParams& q, bool enabled) {
+          core_->setParams(q);
+          core_->setEnabled(enabled);
+        });
   }
 
 private:
-  void onReconfigure(SocialLayerConfig& c)
-  {
-    core::SocialLayerParams p;
-    p.personal_space.amplitude = c.amplitude;
-    p.personal_space.cutoff = c.cutoff;
-    p.personal_space.sigma_static = c.sigma_static;
-    p.personal_space.static_speed_threshold = c.static_speed_threshold;
-    p.personal_space.velocity_scale = c.velocity_scale;
-    p.personal_space.sigma_min = c.sigma_min;
-    p.personal_space.side_ratio = c.side_ratio;
-    p.personal_space.rear_ratio = c.rear_ratio;
-    p.personal_space.body_radius = c.body_radius;
-    p.keep_time = c.keep_time;
-    p.max_person_range = c.max_person_range;
-    p.max_person_speed = c.max_person_speed;
-    try
-    {
-      core_->setParams(p);
-      core_->setEnabled(c.enabled);
-    }
-    catch (const std::invalid_argument& e)
-    {
-      ROS_ERROR("%s: reconfigure refused: %s", name_.c_str(), e.what());
-    }
-  }
-
   void onPeople(const human_tracker::People::ConstPtr& msg)
   {
-    geometry_msgs::TransformStamped t;
-    try
-    {
-      t = context_.tf->lookupTransform(context_.global_frame, msg->header.frame_id, msg->header.stamp,
-                                       ros::Duration(0.05));
-    }
-    catch (const tf2::TransformException& e)
-    {
-      try
-      {
-        t = context_.tf->lookupTransform(context_.global_frame, msg->header.frame_id, ros::Time(0));
-        const auto r = problems_.count("tf_latest", wallNow());
-        if (r.due)
-          ROS_WARN("%s: no transform %s -> %s at the people stamp (%s); using the latest one (%zu times)",
-                   name_.c_str(), msg->header.frame_id.c_str(), context_.global_frame.c_str(), e.what(), r.total);
-      }
-      catch (const tf2::TransformException& e2)
-      {
-        const auto r = problems_.count("tf_missing", wallNow());
-        if (r.due)
-          ROS_WARN("%s: dropping %zu people: no transform %s -> %s: %s (%zu messages dropped)", name_.c_str(),
-                   msg->people.size(), msg->header.frame_id.c_str(), context_.global_frame.c_str(), e2.what(),
-                   r.total);
-        return;
-      }
-    }
-    const core::PeopleUpdate u = core_->setPeople(toPersonStates(*msg, t), msg->header.stamp.toSec());
-    if (u.skipped_non_finite > 0)
-    {
-      const auto r = problems_.count("non_finite", wallNow(), u.skipped_non_finite);
-      if (r.due)
-        ROS_WARN("%s: skipped %zu people with NaN/inf position or velocity (%zu since the last warning, %zu in all)",
-                 name_.c_str(), u.skipped_non_finite, r.since_last, r.total);
-    }
+    const PeopleInFrame in = peopleInFrame(*context_.tf, *msg, context_.global_frame, ros::Time::now());
+    people_problems_->report(in, context_.global_frame);
+    if (!in.ok())
+      return;
+    const core::PeopleUpdate u = core_->setPeople(in.people, in.stamp.toSec());
     if (u.skipped_too_fast > 0)
     {
       const auto r = problems_.count("too_fast", wallNow(), u.skipped_too_fast);
@@ -155,9 +88,9 @@ private:
   std::shared_ptr<core::SocialLayer> core_;
   ros::Subscriber sub_;
   core::ProblemCounter problems_{ 5.0 };
+  std::unique_ptr<PeopleProblems> people_problems_;  // TF fallback, dropped and non-finite people
   std::size_t reported_too_far_ = 0;  // only beforeUpdate (under the host's costmap mutex)
-  boost::recursive_mutex reconfigure_mutex_;
-  std::unique_ptr<dynamic_reconfigure::Server<SocialLayerConfig>> server_;
+  std::unique_ptr<SocialLayerReconfigure> reconfigure_;
 };
 
 }  // namespace social_layer
