@@ -1,5 +1,6 @@
 #include "dwa_social/core/people_prediction.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +16,15 @@ social_layer::core::PersonState extrapolate(const social_layer::core::PersonStat
   out.x += person.vx * seconds;
   out.y += person.vy * seconds;
   return out;
+}
+
+double personalSpaceReach(const social_layer::core::PersonState& person,
+                          const social_layer::core::PersonalSpaceParams& params, double robot_radius)
+{
+  namespace sl = social_layer::core;
+  const sl::PersonalSpaceShape shape = sl::personalSpaceShape(person, params);
+  const double sigma = std::max({ shape.sigma_front, shape.sigma_rear, shape.sigma_side });
+  return std::max(sl::cutoffDistance(sigma, params), params.body_radius) + robot_radius;
 }
 
 void PredictionParams::validate() const

@@ -6,18 +6,9 @@
 #include <sstream>
 
 #include "dwa_social/core/admissible_velocities.h"
+#include "dwa_social/core/critic_factory.h"
 #include "dwa_social/core/dynamic_window.h"
 #include "dwa_social/core/evasion.h"
-#include "dwa_social/critics/clearance.h"
-#include "dwa_social/critics/heading.h"
-#include "dwa_social/critics/oscillation.h"
-#include "dwa_social/critics/passing_side.h"
-#include "dwa_social/critics/path_alignment.h"
-#include "dwa_social/critics/predicted_social.h"
-#include "dwa_social/critics/progress.h"
-#include "dwa_social/critics/smoothness.h"
-#include "dwa_social/critics/social_cost.h"
-#include "dwa_social/critics/velocity.h"
 #include "social_layer/core/cost_values.h"
 
 namespace dwa_social
@@ -93,57 +84,25 @@ Planner::Planner(const PlannerParams& params) : params_(params), stall_(params.s
 
 void Planner::buildCritics()
 {
-  const CriticWeights& w = params_.weights;
   scorer_ = Scorer();
-  scorer_.addCritic(std::make_unique<critics::OscillationCritic>(params_.oscillation_reset_dist,
-                                                                 params_.oscillation_reset_angle));
-  scorer_.addCritic(std::make_unique<critics::HeadingCritic>(w.heading, params_.carrot_distance));
-  scorer_.addCritic(std::make_unique<critics::ClearanceCritic>(w.clearance));
-  scorer_.addCritic(std::make_unique<critics::VelocityCritic>(w.velocity));
-  scorer_.addCritic(std::make_unique<critics::SocialCostCritic>(w.social, params_.social_norm_floor));
-  scorer_.addCritic(std::make_unique<critics::PathAlignmentCritic>(w.path, params_.path_norm_floor));
-  // Appended after the original critics, so their rows (and ~critic_scores) keep their order.
-  scorer_.addCritic(std::make_unique<critics::PredictedSocialCritic>(w.predicted_social, params_.prediction));
-  scorer_.addCritic(std::make_unique<critics::SmoothnessCritic>(w.smoothness, smoothnessFloor()));
-  scorer_.addCritic(std::make_unique<critics::PassingSideCritic>(w.passing, params_.passing_offset, passingFloor(),
-                                                                 params_.prediction));
-  scorer_.addCritic(std::make_unique<critics::ProgressCritic>(w.progress, params_.progress_norm_floor));
-}
-
-double Planner::smoothnessFloor() const
-{
-  return params_.limits.acc_lim_theta * params_.control_period;
-}
-
-double Planner::passingFloor() const
-{
-  return params_.passing_offset * params_.rollout.sim_time;
+  for (const std::string& name : params_.critics)
+    scorer_.addCritic(makeCritic(name, params_));
 }
 
 void Planner::setParams(const PlannerParams& params)
 {
   params.validate();
   params_ = params;
-  // Critics keep their memory (oscillation) across a live retune; only their settings change.
-  scorer_.find("heading")->setWeight(params_.weights.heading);
-  static_cast<critics::HeadingCritic*>(scorer_.find("heading"))->setCarrotDistance(params_.carrot_distance);
-  scorer_.find("clearance")->setWeight(params_.weights.clearance);
-  scorer_.find("velocity")->setWeight(params_.weights.velocity);
-  scorer_.find("social")->setWeight(params_.weights.social);
-  static_cast<critics::SocialCostCritic*>(scorer_.find("social"))->setNormalisationFloor(params_.social_norm_floor);
-  scorer_.find("path")->setWeight(params_.weights.path);
-  static_cast<critics::PathAlignmentCritic*>(scorer_.find("path"))->setNormalisationFloor(params_.path_norm_floor);
-  static_cast<critics::OscillationCritic*>(scorer_.find("oscillation"))
-      ->setResets(params_.oscillation_reset_dist, params_.oscillation_reset_angle);
-  scorer_.find("predicted_social")->setWeight(params_.weights.predicted_social);
-  static_cast<critics::PredictedSocialCritic*>(scorer_.find("predicted_social"))->setParams(params_.prediction);
-  scorer_.find("smoothness")->setWeight(params_.weights.smoothness);
-  static_cast<critics::SmoothnessCritic*>(scorer_.find("smoothness"))->setNormalisationFloor(smoothnessFloor());
-  scorer_.find("progress")->setWeight(params_.weights.progress);
-  static_cast<critics::ProgressCritic*>(scorer_.find("progress"))->setNormalisationFloor(params_.progress_norm_floor);
-  scorer_.find("passing")->setWeight(params_.weights.passing);
-  static_cast<critics::PassingSideCritic*>(scorer_.find("passing"))
-      ->setParams(params_.passing_offset, passingFloor(), params_.prediction);
+  // Critics keep their memory (oscillation) across a live retune; only their settings change. A
+  // different critic list builds a new set.
+  bool same_list = scorer_.size() == params_.critics.size();
+  for (std::size_t c = 0; same_list && c < scorer_.size(); ++c)
+    same_list = scorer_.critic(c).name() == params_.critics[c];
+  if (same_list)
+    for (std::size_t c = 0; c < scorer_.size(); ++c)
+      configureCritic(scorer_.critic(c), params_);
+  else
+    buildCritics();
   view_.setOptions(params_.unknown_is_lethal, params_.clearance_max);
   stall_.setParams(params_.stall);
   applySocialScale(social_scale_);
@@ -152,9 +111,9 @@ void Planner::setParams(const PlannerParams& params)
 void Planner::applySocialScale(double scale)
 {
   social_scale_ = scale;
-  scorer_.find("social")->setWeight(params_.weights.social * scale);
-  scorer_.find("predicted_social")->setWeight(params_.weights.predicted_social * scale);
-  scorer_.find("passing")->setWeight(params_.weights.passing * scale);
+  for (const char* name : { "social", "predicted_social", "passing" })
+    if (Critic* critic = scorer_.find(name))  // a critic list may leave one out
+      critic->setWeight(criticScale(name, params_) * scale);
 }
 
 PeopleInput Planner::setPeople(const std::vector<PredictedPerson>& people)

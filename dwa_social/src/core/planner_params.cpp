@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dwa_social/core/critic_factory.h"
 #include "dwa_social/core/validation.h"
 
 namespace dwa_social
@@ -39,6 +40,7 @@ void PlannerParams::validate() const
   requireParam(path_norm_floor >= 0.0, "path_norm_floor", path_norm_floor, ">= 0 (m)");
   requireParam(oscillation_reset_dist > 0.0, "oscillation_reset_dist", oscillation_reset_dist, "> 0 (m)");
   requireParam(oscillation_reset_angle > 0.0, "oscillation_reset_angle", oscillation_reset_angle, "> 0 (rad)");
+  validateCriticList(critics);
   prediction.validate();
   stall.validate();
 }

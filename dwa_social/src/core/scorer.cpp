@@ -30,6 +30,21 @@ void ScoreTable::reset(std::size_t candidates, std::size_t critics)
   best_ = -1;
 }
 
+int ScoreTable::runnerUp(int chosen) const
+{
+  if (chosen < 0)
+    return -1;
+  int second = -1;
+  for (std::size_t i = 0; i < rejected_.size(); ++i)
+  {
+    if (rejected_[i] || static_cast<int>(i) == chosen || !std::isfinite(total_[i]))
+      continue;
+    if (second < 0 || total_[i] > total_[static_cast<std::size_t>(second)])
+      second = static_cast<int>(i);
+  }
+  return second;
+}
+
 void ScoreTable::reject(std::size_t i, const Rejection& r)
 {
   rejected_[i] = 1;

@@ -39,7 +39,7 @@ void PassingSideCritic::prepare(const core::CriticContext& ctx)
   const double hx = std::cos(ctx.robot.theta), hy = std::sin(ctx.robot.theta);
   for (const core::PredictedPerson& p : *ctx.people)
   {
-    if (!p.state.finite() || !std::isfinite(p.age) || p.age > prediction_.horizon)
+    if (!core::predictable(p, prediction_.horizon))
       continue;
     const double speed = std::hypot(p.state.vx, p.state.vy);
     if (speed < std::max(kMinOncomingSpeed, ps.static_speed_threshold))
@@ -49,9 +49,7 @@ void PassingSideCritic::prepare(const core::CriticContext& ctx)
     const bool ahead = (p.state.x - ctx.robot.x) * hx + (p.state.y - ctx.robot.y) * hy > 0.0;
     if (!against || !ahead)
       continue;
-    const sl::PersonalSpaceShape shape = sl::personalSpaceShape(p.state, ps);
-    const double sigma = std::max({ shape.sigma_front, shape.sigma_rear, shape.sigma_side });
-    const double reach = std::max(sl::cutoffDistance(sigma, ps), ps.body_radius) + robot_radius;
+    const double reach = core::personalSpaceReach(p.state, ps, robot_radius);
     people_.push_back(Person{ p.state, std::max(0.0, p.age), c, s, reach * reach });
   }
 }
@@ -68,10 +66,9 @@ core::CriticScore PassingSideCritic::score(const core::Trajectory& traj, const c
     double worst = 0.0;
     for (const Person& p : people_)
     {
-      const double te = p.age + t;
-      if (te > prediction_.horizon)
+      sl::PersonState at;
+      if (!core::predictAt(p.state, p.age, t, prediction_.horizon, at))
         continue;
-      const sl::PersonState at = core::extrapolate(p.state, te);
       const double dx = q.x - at.x, dy = q.y - at.y;
       if (dx * dx + dy * dy > p.reach_sq)
         continue;

@@ -32,13 +32,9 @@ void PredictedSocialCritic::prepare(const core::CriticContext& ctx)
   const sl::PersonalSpaceParams& ps = params_.personal_space;
   for (const core::PredictedPerson& p : *ctx.people)
   {
-    if (!p.state.finite() || !std::isfinite(p.age) || p.age > params_.horizon)
+    if (!core::predictable(p, params_.horizon))
       continue;
-    // The farthest any cost reaches from the person: the cutoff distance of its widest sigma (the egg's
-    // shape does not change under constant velocity), at least the lethal body.
-    const sl::PersonalSpaceShape shape = sl::personalSpaceShape(p.state, ps);
-    const double sigma = std::max({ shape.sigma_front, shape.sigma_rear, shape.sigma_side });
-    const double reach = std::max(sl::cutoffDistance(sigma, ps), ps.body_radius) + robot_radius_;
+    const double reach = core::personalSpaceReach(p.state, ps, robot_radius_);
     people_.push_back(Person{ p.state, std::max(0.0, p.age), reach * reach });
   }
 }
@@ -59,10 +55,9 @@ core::CriticScore PredictedSocialCritic::score(const core::Trajectory& traj, con
     std::uint8_t highest = 0;
     for (const Person& p : people_)
     {
-      const double te = p.age + t;
-      if (te > params_.horizon)
+      sl::PersonState at;
+      if (!core::predictAt(p.state, p.age, t, params_.horizon, at))
         continue;
-      const sl::PersonState at = core::extrapolate(p.state, te);
       const double dx = at.x - q.x, dy = at.y - q.y;
       const double d_sq = dx * dx + dy * dy;
       if (d_sq <= reject_sq_ && !in_place)

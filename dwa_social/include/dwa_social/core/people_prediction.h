@@ -3,6 +3,7 @@
 // velocity; and the parameters of the predictive social critic (critics/predicted_social.h).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -22,6 +23,30 @@ struct PredictedPerson
 
 //! The person `seconds` after its measurement stamp under constant velocity (same velocity).
 social_layer::core::PersonState extrapolate(const social_layer::core::PersonState& person, double seconds);
+
+//! Is a tracked person usable by the prediction: finite state and age, measured at most `horizon` ago?
+inline bool predictable(const PredictedPerson& p, double horizon)
+{
+  return p.state.finite() && std::isfinite(p.age) && p.age <= horizon;
+}
+
+//! The person `t` s into a rollout, i.e. `age + t` after its measurement, under constant velocity;
+//! false (and `out` untouched) when that is beyond `horizon` (s). The predictive critics' one loop step.
+inline bool predictAt(const social_layer::core::PersonState& person, double age, double t, double horizon,
+                      social_layer::core::PersonState& out)
+{
+  const double te = age + t;
+  if (te > horizon)
+    return false;
+  out = extrapolate(person, te);
+  return true;
+}
+
+//! m, the farthest the person's personal space reaches from its centre (the cutoff distance of its
+//! widest sigma, at least the lethal body) plus `robot_radius`: a robot centre farther away is not
+//! touched by it. Constant velocity keeps the egg's shape, so one value serves every prediction time.
+double personalSpaceReach(const social_layer::core::PersonState& person,
+                          const social_layer::core::PersonalSpaceParams& params, double robot_radius);
 
 //! What Planner::setPeople kept.
 struct PeopleInput

@@ -92,9 +92,8 @@ public:
   double socialScale() const { return social_scale_; }
 
 private:
+  //! The scorer's critics from params_.critics (critic_factory.h).
   void buildCritics();
-  double smoothnessFloor() const;  // rad/s, acc_lim_theta * control_period
-  double passingFloor() const;  // m*s, passing_offset * sim_time
   PlanResult rotateToGoal(const Pose2& robot, double v, double w);
   //! computeVelocityCommands without the stall relaxation's bookkeeping.
   PlanResult computeCommand(const Pose2& robot, double v, double w, const social_layer::core::GridView& grid);

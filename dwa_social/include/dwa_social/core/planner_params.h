@@ -1,6 +1,9 @@
 // Parameters of the DWA planner (mirrored by config/navigator.yaml and the README table).
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "dwa_social/core/kinematic_limits.h"
 #include "dwa_social/core/people_prediction.h"
 #include "dwa_social/core/rollout.h"
@@ -10,8 +13,12 @@ namespace dwa_social
 {
 namespace core
 {
+//! Every critic critic_factory.h makes, in the default scoring order (defined in critic_factory.cpp).
+const std::vector<std::string>& knownCritics();
+
 //! Weights of G = alpha heading + beta dist + gamma velocity - delta social - epsilon path
-//! - zeta predicted_social - eta smoothness - kappa passing.
+//! - zeta predicted_social - eta smoothness - kappa passing + lambda progress: each critic's
+//! `<name>/scale` (legacy and dynamic_reconfigure name `<name>_weight`).
 struct CriticWeights
 {
   double heading = 0.5;  // alpha, >= 0
@@ -40,6 +47,9 @@ struct PlannerParams
   int vx_samples = 6;  // samples of v in the window, >= 1
   int vth_samples = 20;  // samples of w in the window, >= 1
   double control_period = 0.1;  // s, 1 / controller_frequency: the V_d window, > 0
+  //! The critics scored, by name, in scoring order (DWB's `critics` list; critic_factory.h); every name
+  //! known and listed once. Default: all of knownCritics().
+  std::vector<std::string> critics = knownCritics();
   CriticWeights weights;
   GoalParams goal;
   double clearance_max = 1.0;  // m, "dist" when no obstacle is nearer (Fox's large constant), > 0

@@ -43,6 +43,9 @@ public:
   double total(std::size_t i) const { return total_[i]; }
   //! Best admissible candidate, or -1 when every candidate was rejected.
   int best() const { return best_; }
+  //! The best admissible candidate other than `chosen` (the trajectory the chosen one beat), or -1
+  //! when there is none (or nothing was chosen).
+  int runnerUp(int chosen) const;
   std::size_t admissibleCount() const;
 
 private:
