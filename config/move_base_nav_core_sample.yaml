@@ -14,12 +14,17 @@ controller_frequency: 10.0
 planner_frequency: 1.0
 
 # Same keys (and meaning) as the navigator's DWASocialPlannerROS block in config/navigator.yaml; every
-# key is validated (unknown keys refused). Two adapter-only keys:
+# key is validated (unknown keys refused). Four adapter-only keys:
 DWASocialPlannerROS:
   # nav_msgs/Odometry topic for the current (v, w). default "odom".
   odom_topic: odom
-  # Older odom makes computeVelocityCommands fail (move_base then stops and recovers). s, default 0.5.
+  # Older odom makes computeVelocityCommands fail (move_base then stops and recovers). s, > 0, default 0.5.
   odom_timeout: 0.5
+  # human_tracker/People for the people prediction (predicted_social, passing critics, evasion): the same
+  # topic as the local costmap's social layer. default "people".
+  people_topic: people
+  # People older than this (or from the future by more) are not predicted. s, > 0, default 1.0.
+  people_timeout: 1.0
   max_vel_x: 0.5
   max_vel_theta: 1.0
   acc_lim_x: 1.0
@@ -27,11 +32,12 @@ DWASocialPlannerROS:
   sim_time: 1.7
   vx_samples: 6
   vth_samples: 20
-  heading_weight: 0.5
-  clearance_weight: 0.2
-  velocity_weight: 1.0
-  social_weight: 8.0
-  path_weight: 0.6
+  critics: [oscillation, heading, clearance, velocity, social, path, predicted_social, smoothness, passing, progress]
+  heading: {scale: 0.5}
+  clearance: {scale: 0.2}
+  velocity: {scale: 1.0}
+  social: {scale: 8.0}
+  path: {scale: 0.6}
   xy_goal_tolerance: 0.15
   yaw_goal_tolerance: 0.2
 

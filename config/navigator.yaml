@@ -74,18 +74,74 @@ DWASocialPlannerROS:
   vx_samples: 6
   # Samples of w across the window. count, [1, 1000], default 20. Live-tunable.
   vth_samples: 20
-  # alpha: heading, 180 deg - angle to the carrot at the predicted pose. >= 0, default 0.5. Live-tunable.
-  heading_weight: 0.5
-  # beta: dist, clearance to the nearest lethal cell along the trajectory. >= 0, default 0.2. Live-tunable.
-  clearance_weight: 0.2
-  # gamma: forward speed. >= 0, default 1.0. Live-tunable.
-  velocity_weight: 1.0
-  # delta: social cost (per pose the centre cell's cost below 253, or a higher non-inflation cost below 253
-  # under the footprint, i.e. a personal space; x time, summed over the trajectory), subtracted. >= 0,
-  # default 8.0. Live-tunable.
-  social_weight: 8.0
-  # epsilon: distance of the predicted pose to the global plan, subtracted. >= 0, default 0.6. Live-tunable.
-  path_weight: 0.6
+  # The critics scored, by name, in scoring order (DWB's `critics`): drop one to switch it off, reorder
+  # them, add none but these (an unknown name is a startup error naming it). Each critic's weight is its
+  # `<critic>/scale`, its own parameters `<critic>/<param>`. Default: all ten in this order (the rows of
+  # ~critic_scores). The scales are live-tunable by dynamic_reconfigure under their legacy flat names
+  # `<critic>_weight` (cfg/DWASocial.cfg), which are also read when `<critic>/scale` is absent.
+  critics: [oscillation, heading, clearance, velocity, social, path, predicted_social, smoothness, passing, progress]
+  oscillation:
+    # After a sign flip of v or w, flipping back is refused until the robot moved this far. m, > 0,
+    # default 0.05.
+    reset_dist: 0.05
+    # ... or turned this far. rad, > 0, default 0.2.
+    reset_angle: 0.2
+  heading:
+    # alpha: heading, 180 deg - angle to the carrot at the predicted pose. >= 0, default 0.5. Live-tunable.
+    scale: 0.5
+    # Heading target this far along the global plan (or the goal when nearer). m, > 0, default 1.0.
+    carrot_distance: 1.0
+  clearance:
+    # beta: dist, clearance to the nearest lethal cell along the trajectory. >= 0, default 0.2. Live-tunable.
+    scale: 0.2
+  velocity:
+    # gamma: forward speed. >= 0, default 1.0. Live-tunable.
+    scale: 1.0
+  social:
+    # delta: social cost (per pose the centre cell's cost below 253, or a higher non-inflation cost below 253
+    # under the footprint, i.e. a personal space; x time, summed over the trajectory), subtracted. >= 0,
+    # default 8.0. Live-tunable.
+    scale: 8.0
+    # Social term normalised by max(largest among candidates, this): keeps small costs small. cost*s,
+    # >= 0, default 150.
+    norm_floor: 150.0
+  path:
+    # epsilon: distance of the predicted pose to the global plan, subtracted. >= 0, default 0.6. Live-tunable.
+    scale: 0.6
+    # Path term normalised by max(largest among candidates, this). m, >= 0, default 0.5.
+    norm_floor: 0.5
+  predicted_social:
+    # zeta: predicted social cost: every tracked person advanced (constant velocity) to the time of each
+    # rollout pose, its personal-space cost there (the social layer's model and parameters, read from the
+    # local costmap's social layer) x dt, summed; subtracted. Also rejects trajectories that come within
+    # body_radius + predicted_social_margin of a predicted person. >= 0 (0 = off, no rejection either),
+    # default 8.0. Live-tunable.
+    scale: 8.0
+    # Predicted social term normalised by max(largest among candidates, this). cost*s, >= 0, default 150.
+    norm_floor: 150.0
+  smoothness:
+    # eta: smoothness, the cost of reversing the turn direction: max(0, -w * sign(w_ref)) (rad/s), w_ref the
+    # last commanded w with |w| >= 0.05 (kept through up to 10 commands nearer zero; 0 after that: no cost).
+    # Subtracted; normalised by max(largest, acc_lim_theta / controller_frequency). Damps the sign flips of w.
+    # >= 0, default 0.5, 0 = off.
+    scale: 0.5
+  passing:
+    # kappa: passing side, keep to the right of an oncoming person (walking against the robot's heading):
+    # sum over the poses in front of the predicted person of max(0, passing_offset - offset to the person's
+    # left) x dt (m*s), subtracted; normalised by max(largest, passing_offset x sim_time). Oncoming: walking
+    # at >= 0.3 m/s more than 120 deg against the robot's heading, ahead of it. >= 0, default 2.5, 0 = off.
+    scale: 2.5
+    # Wanted lateral offset of the robot centre to the left of an oncoming person (the robot's right side
+    # when they face each other). m, (0, 10], default 1.0.
+    offset: 1.0
+  progress:
+    # Progress (lambda): advance of the trajectory's end along the global plan (m, negative when it falls
+    # back), added to G; normalised by max(largest |progress|, norm_floor). With a small
+    # velocity/scale it makes slowing down beat driving circles when people block the way. >= 0
+    # (0 = off), default 0 (off: see dwa_social/README.md).
+    scale: 0.0
+    # m, >= 0, default 0.25.
+    norm_floor: 0.25
   # Distance to the goal that counts as reached. m, > 0, default 0.15.
   xy_goal_tolerance: 0.15
   # Yaw error that counts as reached. rad, (0, pi], default 0.2.
@@ -96,47 +152,14 @@ DWASocialPlannerROS:
   rotate_gain: 1.5
   # dist when no obstacle is nearer (Fox's "large constant"). m, > 0, default 1.0.
   clearance_max: 1.0
-  # Heading target this far along the global plan (or the goal when nearer). m, > 0, default 1.0.
-  carrot_distance: 1.0
-  # Social term normalised by max(largest among candidates, this): keeps small costs small. cost*s,
-  # >= 0, default 150.
-  social_norm_floor: 150.0
-  # Path term normalised by max(largest among candidates, this). m, >= 0, default 0.5.
-  path_norm_floor: 0.5
-  # After a sign flip of v or w, flipping back is refused until the robot moved this far. m, > 0,
-  # default 0.05.
-  oscillation_reset_dist: 0.05
-  # ... or turned this far. rad, > 0, default 0.2.
-  oscillation_reset_angle: 0.2
   # NO_INFORMATION cells and poses off the local costmap stop a trajectory. bool, default true.
   unknown_is_lethal: true
-  # zeta: predicted social cost: every tracked person advanced (constant velocity) to the time of each
-  # rollout pose, its personal-space cost there (the social layer's model and parameters, read from the
-  # local costmap's social layer) x dt, summed; subtracted. Also rejects trajectories that come within
-  # body_radius + predicted_social_margin of a predicted person. >= 0 (0 = off, no rejection either),
-  # default 8.0. Live-tunable.
-  predicted_social_weight: 8.0
   # People are extrapolated at most this long after their stamp (age + rollout time); later poses are not
   # scored by the predicted social critic. s, (0, 60], default 3.0.
   prediction_horizon: 3.0
   # Clearance added to the person's body_radius (and the robot's circumscribed radius) below which a
   # trajectory is rejected by predicted_social. m, >= 0, default 0.1.
   predicted_social_margin: 0.1
-  # Predicted social term normalised by max(largest among candidates, this). cost*s, >= 0, default 150.
-  predicted_social_norm_floor: 150.0
-  # eta: smoothness, the cost of reversing the turn direction: max(0, -w * sign(w_ref)) (rad/s), w_ref the
-  # last commanded w with |w| >= 0.05 (kept through up to 10 commands nearer zero; 0 after that: no cost).
-  # Subtracted; normalised by max(largest, acc_lim_theta / controller_frequency). Damps the sign flips of w.
-  # >= 0, default 0.5, 0 = off.
-  smoothness_weight: 0.5
-  # kappa: passing side, keep to the right of an oncoming person (walking against the robot's heading):
-  # sum over the poses in front of the predicted person of max(0, passing_offset - offset to the person's
-  # left) x dt (m*s), subtracted; normalised by max(largest, passing_offset x sim_time). Oncoming: walking
-  # at >= 0.3 m/s more than 120 deg against the robot's heading, ahead of it. >= 0, default 2.5, 0 = off.
-  passing_weight: 2.5
-  # Wanted lateral offset of the robot centre to the left of an oncoming person (the robot's right side
-  # when they face each other). m, (0, 10], default 1.0.
-  passing_offset: 1.0
   # When every trajectory is rejected and a tracked person is within this distance of the robot (or a
   # rejection is predicted_social's), the robot stops and waits (status waiting_for_people): not counted
   # against controller_patience. m, >= 0, default 2.0, 0 = never wait (abort after controller_patience).
@@ -146,19 +169,12 @@ DWASocialPlannerROS:
   # leaves no admissible trajectory (then the whole dynamic window is sampled). rad/s^3, >= 0 (0 = off),
   # default 0 (off: see dwa_social/README.md, "Tried on the dev suite").
   jerk_lim_theta: 0.0
-  # Progress (lambda): advance of the trajectory's end along the global plan (m, negative when it falls
-  # back), added to G; normalised by max(largest |progress|, progress_norm_floor). With a small
-  # velocity_weight it makes slowing down beat driving circles when people block the way. >= 0
-  # (0 = off), default 0 (off: see dwa_social/README.md).
-  progress_weight: 0.0
-  # m, >= 0, default 0.25.
-  progress_norm_floor: 0.25
   # Evasion: when the chosen command (or standing still) would let a person, predicted with constant
   # velocity, come within body_radius + predicted_social_margin + the robot's radius, take instead the
   # trajectory refused by nothing but predicted_social (no obstacle, admissible) that keeps the largest
   # predicted distance, if it keeps >= 0.05 m more: the robot gets out of the way of a walker who will
   # not yield (an inattentive overtaker) instead of stopping in its line. Needs
-  # predicted_social_weight > 0. bool, default true.
+  # predicted_social/scale > 0. bool, default true.
   evade_people: true
   # Stall relaxation: while following a plan the robot commanded |v| < 0.05 m/s for this long (standing
   # at the edge of a standing group's personal space, every forward trajectory costing more than it

@@ -32,7 +32,8 @@ set(DWA_SOCIAL_CORE_LIBS dwa_social_core social_layer_core)
 
 # --- ROS glue shared by the navigator and the nav_core adapter (the only roscpp translation units) -----
 include_directories(include ${catkin_INCLUDE_DIRS})
-add_library(dwa_social_ros src/ros/parameters.cpp src/ros/visualization.cpp)
+add_library(dwa_social_ros src/ros/parameters.cpp src/ros/plan_transform.cpp src/ros/planner_reconfigure.cpp
+                           src/ros/visualization.cpp)
 target_link_libraries(dwa_social_ros ${DWA_SOCIAL_CORE_LIBS} ${catkin_LIBRARIES})
 add_dependencies(dwa_social_ros ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
@@ -85,6 +86,16 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(dwa_social_${name} ${t})
     target_compile_definitions(dwa_social_${name} PRIVATE DWA_SOCIAL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config")
     target_link_libraries(dwa_social_${name} ${DWA_SOCIAL_CORE_LIBS} ${GTEST_MAIN_LIBRARIES})
+  endforeach()
+  # ROS glue unit tests: gtest against dwa_social_ros (roscpp linked, no ROS master: TF through
+  # social_layer's FakeBuffer, the generated reconfigure Config class).
+  file(GLOB DWA_SOCIAL_GLUE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_glue/test_*.cpp)
+  foreach(t ${DWA_SOCIAL_GLUE_TESTS})
+    get_filename_component(name ${t} NAME_WE)
+    catkin_add_gtest(dwa_social_glue_${name} ${t})
+    target_link_libraries(dwa_social_glue_${name} dwa_social_ros ${DWA_SOCIAL_CORE_LIBS} ${catkin_LIBRARIES}
+                          ${GTEST_MAIN_LIBRARIES})
+    add_dependencies(dwa_social_glue_${name} ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
   endforeach()
   find_package(rostest REQUIRED)
   file(GLOB DWA_SOCIAL_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*.test)

@@ -1,4 +1,5 @@
-// nav_core adapter (see dwa_social/ros/dwa_social_planner_ros.h). Only conversions live here.
+// nav_core adapter (see dwa_social/ros/dwa_social_planner_ros.h). Only what nav_core/costmap_2d force on
+// it lives here; parameters, people, plan transform, reconfigure and the grid view are the shared glue.
 #include "dwa_social/ros/dwa_social_planner_ros.h"
 
 #include <cmath>
@@ -7,13 +8,14 @@
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/Float64MultiArray.h>
-#include <tf2/utils.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "dwa_social/ros/parameters.h"
+#include "dwa_social/ros/plan_transform.h"
 #include "dwa_social/ros/visualization.h"
 #include "social_layer/core/footprint.h"
-#include "social_layer/core/grid_view.h"
+#include "social_layer/ros/costmap_2d_grid_view.h"
+#include "social_layer/ros/parameters.h"
 
 PLUGINLIB_EXPORT_CLASS(dwa_social::DWASocialPlannerROS, nav_core::BaseLocalPlanner)
 
@@ -58,18 +60,29 @@ void DWASocialPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, cost
   name_ = name;
   tf_ = tf;
   costmap_ros_ = costmap_ros;
+  people_problems_ = std::make_unique<social_layer::PeopleProblems>(name);
   ros::NodeHandle pnh("~/" + name), parent("~");
   // move_base's controller_frequency sets the control period of the dynamic window, as for
   // base_local_planner.
   double controller_frequency = 10.0;
   parent.param("controller_frequency", controller_frequency, controller_frequency);
-  pnh.param("odom_timeout", odom_timeout_, odom_timeout_);
-  std::string odom_topic = "odom";
-  pnh.param("odom_topic", odom_topic, odom_topic);
+  std::string odom_topic, people_topic;
   try
   {
-    planner_ = std::make_unique<core::Planner>(
-        ros_glue::loadPlannerParams(pnh, 1.0 / controller_frequency, { "odom_topic", "odom_timeout" }));
+    namespace sp = social_layer::params;
+    odom_timeout_ = sp::getDouble(pnh, "odom_timeout", odom_timeout_);
+    odom_topic = sp::getTopic(pnh, "odom_topic", "odom");
+    people_topic = sp::getTopic(pnh, "people_topic", "people");
+    people_timeout_ = sp::getDouble(pnh, "people_timeout", people_timeout_);
+    if (!(odom_timeout_ > 0.0) || !(people_timeout_ > 0.0))
+      throw std::invalid_argument("parameters " + pnh.getNamespace() + "/odom_timeout and people_timeout must be > 0 (s)");
+    core::PlannerParams params = ros_glue::loadPlannerParams(
+        pnh, 1.0 / controller_frequency, { "odom_topic", "odom_timeout", "people_topic", "people_timeout" });
+    // The people prediction's personal space: the local costmap's social layer (costmap_2d adapter);
+    // move_base names its local costmap "local_costmap".
+    params.prediction.personal_space = ros_glue::costmapPersonalSpace(
+        ros::NodeHandle("~/local_costmap"), "social_layer::Costmap2DSocialLayer", name);
+    planner_ = std::make_unique<core::Planner>(params);
   }
   catch (const std::invalid_argument& e)
   {
@@ -81,25 +94,11 @@ void DWASocialPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, cost
   local_plan_pub_ = pnh.advertise<nav_msgs::Path>("local_plan", 1);
   candidates_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("candidate_trajectories", 1);
   scores_pub_ = pnh.advertise<std_msgs::Float64MultiArray>("critic_scores", 1);
+  runner_up_pub_ = pnh.advertise<std_msgs::Float64MultiArray>("critic_scores_runner_up", 1);
   odom_sub_ = ros::NodeHandle().subscribe(odom_topic, 10, &DWASocialPlannerROS::odomCallback, this);
-  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<dwa_social::DWASocialConfig>>(pnh);
-  reconfigure_->setCallback([this](dwa_social::DWASocialConfig& c, uint32_t level) { reconfigure(c, level); });
+  people_sub_ = ros::NodeHandle().subscribe(people_topic, 5, &DWASocialPlannerROS::peopleCallback, this);
+  reconfigure_ = std::make_unique<ros_glue::PlannerReconfigure>(pnh, *planner_, mutex_, name);
   initialized_ = true;
-}
-
-void DWASocialPlannerROS::reconfigure(dwa_social::DWASocialConfig& c, uint32_t)
-{
-  std::lock_guard<std::mutex> lock(mutex_);
-  core::PlannerParams p = planner_->params();
-  p = ros_glue::applyReconfigure(p, c);
-  try
-  {
-    planner_->setParams(p);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    ROS_ERROR("%s: dynamic_reconfigure refused: %s", name_.c_str(), e.what());
-  }
 }
 
 void DWASocialPlannerROS::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
@@ -111,6 +110,17 @@ void DWASocialPlannerROS::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
   odom_v_ = v;
   odom_w_ = w;
   odom_stamp_ = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
+}
+
+void DWASocialPlannerROS::peopleCallback(const human_tracker::People::ConstPtr& msg)
+{
+  const std::string frame = costmap_ros_->getGlobalFrameID();
+  const social_layer::PeopleInFrame in = social_layer::peopleInFrame(*tf_, *msg, frame, ros::Time::now());
+  people_problems_->report(in, frame);
+  if (!in.ok())
+    return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  people_.set(in.people, in.stamp.toSec(), ros::Time::now().toSec());
 }
 
 bool DWASocialPlannerROS::setPlan(const std::vector<geometry_msgs::PoseStamped>& plan)
@@ -143,23 +153,16 @@ bool DWASocialPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel)
   const std::string frame = costmap_ros_->getGlobalFrameID();
   core::Path2 path;
   core::Pose2 goal;
-  try
+  std::string reason;
+  if (!ros_glue::planInFrame(*tf_, frame, plan_.front().header.frame_id, ros_glue::toPath2(plan_),
+                             ros_glue::toPose2(plan_.back().pose), ros::Duration(0.1), path, goal, reason))
   {
-    const auto t = tf_->lookupTransform(frame, plan_.front().header.frame_id, ros::Time(0), ros::Duration(0.1));
-    const double tx = t.transform.translation.x, ty = t.transform.translation.y, yaw = tf2::getYaw(t.transform.rotation);
-    const double c = std::cos(yaw), s = std::sin(yaw);
-    for (const auto& p : plan_)
-      path.push_back(social_layer::core::Point2{ tx + c * p.pose.position.x - s * p.pose.position.y,
-                                                 ty + s * p.pose.position.x + c * p.pose.position.y });
-    goal = core::Pose2{ path.back().x, path.back().y, tf2::getYaw(plan_.back().pose.orientation) + yaw };
-  }
-  catch (const tf2::TransformException& e)
-  {
-    ROS_WARN_THROTTLE(1.0, "%s: cannot transform the plan into '%s': %s", name_.c_str(), frame.c_str(), e.what());
+    ROS_WARN_THROTTLE(1.0, "%s: cannot transform the plan: %s", name_.c_str(), reason.c_str());
     return false;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  if ((ros::Time::now() - odom_stamp_).toSec() > odom_timeout_)
+  const ros::Time now = ros::Time::now();
+  if ((now - odom_stamp_).toSec() > odom_timeout_)
   {
     ROS_WARN_THROTTLE(1.0, "%s: odom is stale (odom_timeout %.2f s): zero command", name_.c_str(), odom_timeout_);
     return false;
@@ -169,6 +172,7 @@ bool DWASocialPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel)
   else
     planner_->moveGoal(goal);
   planner_->setPlan(path);
+  planner_->setPeople(people_.at(now.toSec(), people_timeout_));
   // footprint from costmap_2d (padded already)
   std::vector<social_layer::core::Point2> polygon;
   for (const auto& p : costmap_ros_->getRobotFootprint())
@@ -179,16 +183,8 @@ bool DWASocialPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel)
     boost::unique_lock<costmap_2d::Costmap2D::mutex_t> costmap_lock(*costmap->getMutex());
     if (polygon.size() >= 3)
       planner_->setFootprint(social_layer::core::makeFootprint(polygon));
-    social_layer::core::GridView grid;  // costmap_2d's char map, read in place
-    grid.data = costmap->getCharMap();
-    grid.size_x = costmap->getSizeInCellsX();
-    grid.size_y = costmap->getSizeInCellsY();
-    grid.resolution = costmap->getResolution();
-    grid.origin_x = costmap->getOriginX();
-    grid.origin_y = costmap->getOriginY();
-    r = planner_->computeVelocityCommands(
-        core::Pose2{ robot.pose.position.x, robot.pose.position.y, tf2::getYaw(robot.pose.orientation) }, odom_v_,
-        odom_w_, grid);
+    r = planner_->computeVelocityCommands(ros_glue::toPose2(robot.pose), odom_v_, odom_w_,
+                                          social_layer::gridViewOf(*costmap));  // char map read in place
   }
   std_msgs::Header header;
   header.frame_id = frame;
@@ -198,6 +194,8 @@ bool DWASocialPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel)
   if (candidates_pub_.getNumSubscribers() > 0)
     candidates_pub_.publish(ros_glue::candidateMarkers(*planner_, header));
   scores_pub_.publish(ros_glue::criticScores(*planner_, r));
+  if (runner_up_pub_.getNumSubscribers() > 0)
+    runner_up_pub_.publish(ros_glue::runnerUpScores(*planner_, r));
   switch (r.status)
   {
     case core::PlanStatus::kGoalReached:
@@ -210,8 +208,6 @@ bool DWASocialPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel)
       return true;
     case core::PlanStatus::kWaitingForPeople:
       // A valid (zero) command: move_base must not start its recovery behaviours while a person passes.
-      cmd_vel.linear.x = 0.0;
-      cmd_vel.angular.z = 0.0;
       ROS_INFO_THROTTLE(2.0, "%s: %s", name_.c_str(), r.reason.c_str());
       return true;
     case core::PlanStatus::kNoAdmissibleTrajectory:

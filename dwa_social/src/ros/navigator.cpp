@@ -22,48 +22,10 @@ namespace dwa_social
 {
 namespace
 {
-core::Pose2 toPose2(const geometry_msgs::PoseStamped& p)
-{
-  return core::Pose2{ p.pose.position.x, p.pose.position.y, tf2::getYaw(p.pose.orientation) };
-}
-
 bool finiteQuaternion(const geometry_msgs::Quaternion& q)
 {
   const double n = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
   return std::isfinite(n) && std::fabs(n - 1.0) < 1e-2;
-}
-
-// The personal-space model of the prediction: the local costmap's social layer parameters (its plugin
-// of type social_layer::SocialLayer, the same YAML keys), or the model's defaults when it has none.
-social_layer::core::PersonalSpaceParams predictionPersonalSpace(const ros::NodeHandle& local_costmap_nh)
-{
-  XmlRpc::XmlRpcValue plugins;
-  if (local_costmap_nh.getParam("plugins", plugins) && plugins.getType() == XmlRpc::XmlRpcValue::TypeArray)
-    for (int i = 0; i < plugins.size(); ++i)
-    {
-      XmlRpc::XmlRpcValue& pl = plugins[i];
-      if (pl.getType() == XmlRpc::XmlRpcValue::TypeStruct && pl.hasMember("type") && pl.hasMember("name") &&
-          pl["type"].getType() == XmlRpc::XmlRpcValue::TypeString &&
-          pl["name"].getType() == XmlRpc::XmlRpcValue::TypeString &&
-          static_cast<std::string>(pl["type"]) == "social_layer::SocialLayer")
-      {
-        const ros::NodeHandle layer_nh(local_costmap_nh, static_cast<std::string>(pl["name"]));
-        ROS_INFO("navigator: people prediction uses the personal-space parameters of '%s'",
-                 layer_nh.getNamespace().c_str());
-        return social_layer::loadSocialLayerParams(layer_nh).personal_space;
-      }
-    }
-  ROS_WARN("navigator: the local costmap has no social_layer::SocialLayer; the people prediction uses the default "
-           "personal-space parameters");
-  return social_layer::core::PersonalSpaceParams{};
-}
-
-// A planar pose through a (planar) transform: the global -> local costmap frame change.
-core::Pose2 transformPose(const geometry_msgs::TransformStamped& t, const core::Pose2& p)
-{
-  const double yaw = tf2::getYaw(t.transform.rotation), c = std::cos(yaw), s = std::sin(yaw);
-  return core::Pose2{ t.transform.translation.x + c * p.x - s * p.y, t.transform.translation.y + s * p.x + c * p.y,
-                      p.theta + yaw };
 }
 
 // The local costmap's inflation for the social cost (the first enabled social_layer InflationLayer;
@@ -91,9 +53,16 @@ Navigator::Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
 {
   params_ = ros_glue::loadNavigatorParams(pnh_);
   replan_policy_.hysteresis = params_.replan_hysteresis;
+  core::SupervisorParams supervisor;
+  supervisor.planner_frequency = params_.planner_frequency;
+  supervisor.planner_patience = params_.planner_patience;
+  supervisor.controller_patience = params_.controller_patience;
+  supervisor.people_blocked_patience = params_.people_blocked_patience;
+  supervisor_ = std::make_unique<core::NavigationSupervisor>(supervisor);
   const double period = 1.0 / params_.controller_frequency;
   core::PlannerParams planner_params = ros_glue::loadPlannerParams(ros::NodeHandle(pnh_, "DWASocialPlannerROS"), period);
-  planner_params.prediction.personal_space = predictionPersonalSpace(ros::NodeHandle(pnh_, "local_costmap"));
+  planner_params.prediction.personal_space =
+      ros_glue::costmapPersonalSpace(ros::NodeHandle(pnh_, "local_costmap"), "social_layer::SocialLayer", "navigator");
   planner_ = std::make_unique<core::Planner>(planner_params);
   global_planner_ =
       std::make_unique<core::GlobalPlanner>(ros_glue::loadGlobalPlannerParams(ros::NodeHandle(pnh_, "global_planner")));
@@ -106,6 +75,7 @@ Navigator::Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
   local_plan_pub_ = pnh_.advertise<nav_msgs::Path>("local_plan", 1);
   candidates_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("candidate_trajectories", 1);
   scores_pub_ = pnh_.advertise<std_msgs::Float64MultiArray>("critic_scores", 1);
+  runner_up_pub_ = pnh_.advertise<std_msgs::Float64MultiArray>("critic_scores_runner_up", 1);
   cycle_time_pub_ = pnh_.advertise<std_msgs::Float64>("cycle_time", 10);
   cmd_latency_pub_ = pnh_.advertise<std_msgs::Float64>("cmd_latency", 10);
   action_goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
@@ -114,9 +84,8 @@ Navigator::Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &Navigator::simpleGoal, this);
   people_sub_ = nh_.subscribe(params_.people_topic, 5, &Navigator::peopleCallback, this);
 
-  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<dwa_social::DWASocialConfig>>(
-      ros::NodeHandle(pnh_, "DWASocialPlannerROS"));
-  reconfigure_->setCallback([this](dwa_social::DWASocialConfig& c, uint32_t level) { reconfigure(c, level); });
+  reconfigure_ = std::make_unique<ros_glue::PlannerReconfigure>(ros::NodeHandle(pnh_, "DWASocialPlannerROS"),
+                                                                *planner_, planner_mutex_, "navigator");
 
   global_costmap_->start();
   local_costmap_->start();
@@ -135,21 +104,6 @@ Navigator::~Navigator()
     global_costmap_->stop();
   if (local_costmap_)
     local_costmap_->stop();
-}
-
-void Navigator::reconfigure(dwa_social::DWASocialConfig& c, uint32_t)
-{
-  std::lock_guard<std::mutex> lock(planner_mutex_);
-  core::PlannerParams p = planner_->params();
-  p = ros_glue::applyReconfigure(p, c);
-  try
-  {
-    planner_->setParams(p);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    ROS_ERROR("navigator: dynamic_reconfigure refused, keeping the previous parameters: %s", e.what());
-  }
 }
 
 void Navigator::odomCallback(const nav_msgs::Odometry::ConstPtr& msg)
@@ -177,52 +131,22 @@ void Navigator::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
 void Navigator::peopleCallback(const human_tracker::People::ConstPtr& msg)
 {
   const std::string& local_frame = local_costmap_->globalFrame();
-  const ros::Time stamp = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
-  const std::string frame = msg->header.frame_id.empty() ? local_frame : msg->header.frame_id;
-  geometry_msgs::TransformStamped t;
-  try
-  {
-    t = tf_.lookupTransform(local_frame, frame, stamp, ros::Duration(0.05));
-  }
-  catch (const tf2::TransformException& e)
-  {
-    try
-    {
-      t = tf_.lookupTransform(local_frame, frame, ros::Time(0));
-      ROS_WARN_THROTTLE(2.0, "navigator: people: no transform '%s' -> '%s' at the message stamp (%s); using the latest",
-                        frame.c_str(), local_frame.c_str(), e.what());
-    }
-    catch (const tf2::TransformException& e2)
-    {
-      ROS_WARN_THROTTLE(2.0, "navigator: people ignored, no transform '%s' -> '%s': %s", frame.c_str(),
-                        local_frame.c_str(), e2.what());
-      return;
-    }
-  }
-  std::vector<social_layer::core::PersonState> people = social_layer::toPersonStates(*msg, t);
+  const social_layer::PeopleInFrame in = social_layer::peopleInFrame(tf_, *msg, local_frame, ros::Time::now());
+  people_problems_.report(in, local_frame);
+  if (!in.ok())
+    return;
   std::lock_guard<std::mutex> lock(state_mutex_);
-  people_ = std::move(people);
-  people_stamp_ = stamp;
-  people_received_ = ros::Time::now();
-  have_people_ = true;
+  people_.set(in.people, in.stamp.toSec(), ros::Time::now().toSec());
 }
 
 std::vector<core::PredictedPerson> Navigator::peopleAt(const ros::Time& now) const
 {
-  std::vector<core::PredictedPerson> out;
   std::lock_guard<std::mutex> lock(state_mutex_);
-  if (people_.empty())
-    return out;
-  const double age = (now - people_stamp_).toSec();
-  if (age > params_.people_timeout || age < -params_.people_timeout)
-  {
-    ROS_WARN_THROTTLE(5.0, "navigator: people are %.2f s old (people_timeout %.2f s), not predicted", age,
-                      params_.people_timeout);
-    return out;
-  }
-  out.reserve(people_.size());
-  for (const auto& p : people_)
-    out.push_back(core::PredictedPerson{ p, age });
+  bool too_old = false;
+  std::vector<core::PredictedPerson> out = people_.at(now.toSec(), params_.people_timeout, &too_old);
+  if (too_old)
+    ROS_WARN_THROTTLE(5.0, "navigator: people are %.2f s old (people_timeout %.2f s), not predicted",
+                      people_.age(now.toSec()), params_.people_timeout);
   return out;
 }
 
@@ -237,47 +161,28 @@ void Navigator::simpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg)
 
 std::string Navigator::staleReason(const ros::Time& now) const
 {
-  std::lock_guard<std::mutex> lock(state_mutex_);
-  char buf[256];
-  if (!have_odom_)
-    return "no odom received on '" + odom_sub_.getTopic() + "'";
-  const double odom_age = (now - odom_stamp_).toSec();
-  if (odom_age > params_.odom_timeout || odom_age < -params_.odom_timeout)
+  core::WatchdogParams p;
+  p.odom_timeout = params_.odom_timeout;
+  p.scan_timeout = params_.scan_timeout;
+  p.people_watchdog_timeout = params_.people_watchdog_timeout;
+  p.costmap_timeout = params_.costmap_timeout;
+  core::WatchdogInputs in;
   {
-    std::snprintf(buf, sizeof(buf), "odom is %.2f s old (odom_timeout %.2f s)", odom_age, params_.odom_timeout);
-    return buf;
+    std::lock_guard<std::mutex> lock(state_mutex_);
+    in.have_odom = have_odom_;
+    in.odom_stamp = odom_stamp_.toSec();
+    in.have_scan = have_scan_;
+    in.scan_stamp = scan_stamp_.toSec();
+    in.have_people = people_.received();
+    in.people_received = people_.lastReceived();
   }
-  if (params_.scan_timeout > 0.0)
-  {
-    if (!have_scan_)
-      return "no scan received on '" + scan_sub_.getTopic() + "'";
-    const double scan_age = (now - scan_stamp_).toSec();
-    if (scan_age > params_.scan_timeout || scan_age < -params_.scan_timeout)
-    {
-      std::snprintf(buf, sizeof(buf), "scan is %.2f s old (scan_timeout %.2f s)", scan_age, params_.scan_timeout);
-      return buf;
-    }
-  }
-  // People: once the tracker has been heard from, its silence means the robot would drive blind to people.
-  if (params_.people_watchdog_timeout > 0.0 && have_people_)
-  {
-    const double silent = (now - people_received_).toSec();
-    if (silent > params_.people_watchdog_timeout || silent < -params_.people_watchdog_timeout)
-    {
-      std::snprintf(buf, sizeof(buf), "no people on '%s' for %.2f s (people_watchdog_timeout %.2f s)",
-                    people_sub_.getTopic().c_str(), silent, params_.people_watchdog_timeout);
-      return buf;
-    }
-  }
-  if (local_costmap_->lastUpdateTime() <= 0.0)
-    return "local costmap not updated yet (waiting for TF / the first update)";
-  const double costmap_age = now.toSec() - local_costmap_->lastUpdateTime();
-  if (costmap_age > params_.costmap_timeout)
-  {
-    std::snprintf(buf, sizeof(buf), "local costmap is %.2f s old (costmap_timeout %.2f s)", costmap_age,
-                  params_.costmap_timeout);
-    return buf;
-  }
+  in.costmap_update_time = local_costmap_->lastUpdateTime();  // atomic
+  in.odom_topic = odom_sub_.getTopic();
+  in.scan_topic = scan_sub_.getTopic();
+  in.people_topic = people_sub_.getTopic();
+  const std::string stale = core::staleInputReason(p, in, now.toSec());
+  if (!stale.empty())
+    return stale;
   if (!local_costmap_->isCurrent())
     return "local costmap is not current: " + local_costmap_->staleReason();
   return "";
@@ -359,16 +264,12 @@ bool Navigator::goalBlockedByPerson(std::string& who)
   const std::vector<core::PredictedPerson> people = peopleAt(ros::Time::now());
   if (people.empty())
     return false;
-  geometry_msgs::TransformStamped g2l;
-  try
-  {
-    g2l = tf_.lookupTransform(local_costmap_->globalFrame(), global_costmap_->globalFrame(), ros::Time(0));
-  }
-  catch (const tf2::TransformException&)
-  {
+  core::Path2 no_path;
+  core::Pose2 goal_local;
+  std::string reason;
+  if (!ros_glue::planInFrame(tf_, local_costmap_->globalFrame(), global_costmap_->globalFrame(), {},
+                             ros_glue::toPose2(goal_global_.pose), ros::Duration(0.0), no_path, goal_local, reason))
     return false;
-  }
-  const core::Pose2 goal_local = transformPose(g2l, toPose2(goal_global_));
   const int k = core::personOnGoal(goal_local, people, params_.blocked_goal_radius);
   if (k < 0)
     return false;
@@ -453,24 +354,12 @@ core::PlanResult Navigator::controlOnce(bool first_cycle)
   }
   // The global plan and goal as seen in the local costmap's frame now.
   const std::string& local_frame = local_costmap_->globalFrame();
-  geometry_msgs::TransformStamped g2l;
-  try
-  {
-    g2l = tf_.lookupTransform(local_frame, global_costmap_->globalFrame(), ros::Time(0));
-  }
-  catch (const tf2::TransformException& e)
-  {
-    result.reason = std::string("no transform from the global to the local costmap frame: ") + e.what();
-    return result;
-  }
   core::Path2 local_path;
-  local_path.reserve(global_path_.size());
-  for (const auto& p : global_path_)
-  {
-    const core::Pose2 q = transformPose(g2l, core::Pose2{ p.x, p.y, 0.0 });
-    local_path.push_back(social_layer::core::Point2{ q.x, q.y });
-  }
-  const core::Pose2 goal_local = transformPose(g2l, toPose2(goal_global_));
+  core::Pose2 goal_local;
+  if (!ros_glue::planInFrame(tf_, local_frame, global_costmap_->globalFrame(), global_path_,
+                             ros_glue::toPose2(goal_global_.pose), ros::Duration(0.0), local_path, goal_local,
+                             result.reason))
+    return result;
   double v, w;
   {
     std::lock_guard<std::mutex> lock(state_mutex_);
@@ -497,7 +386,7 @@ core::PlanResult Navigator::controlOnce(bool first_cycle)
     planner_->setInflation(inflationModel(local_costmap_->layeredCostmap()));
     // the scans in this grid (set with it under the same lock)
     command_observation_stamp_ = local_costmap_->newestObservationStamp();
-    result = planner_->computeVelocityCommands(toPose2(robot), v, w, local_costmap_->layeredCostmap().costmap().view());
+    result = planner_->computeVelocityCommands(ros_glue::toPose2(robot.pose), v, w, local_costmap_->layeredCostmap().costmap().view());
   }
   std_msgs::Header header;
   header.frame_id = local_frame;
@@ -507,6 +396,8 @@ core::PlanResult Navigator::controlOnce(bool first_cycle)
   if (params_.publish_candidates && candidates_pub_.getNumSubscribers() > 0)
     candidates_pub_.publish(ros_glue::candidateMarkers(*planner_, header));
   scores_pub_.publish(ros_glue::criticScores(*planner_, result));
+  if (runner_up_pub_.getNumSubscribers() > 0)
+    runner_up_pub_.publish(ros_glue::runnerUpScores(*planner_, result));
   return result;
 }
 
@@ -522,10 +413,8 @@ void Navigator::execute(const move_base_msgs::MoveBaseGoalConstPtr& goal_msg)
   ROS_INFO("navigator: new goal (%.2f, %.2f) in '%s'", goal_global_.pose.position.x, goal_global_.pose.position.y,
            goal_global_.header.frame_id.c_str());
   global_path_.clear();
-  bool first_cycle = true;
-  bool goal_blocked = false;  // the last planning failed while people block the goal or the route
-  ros::Time people_wait_since;  // when that wait began
-  ros::Time last_plan_ok = ros::Time::now(), last_plan_try, last_valid_cmd = ros::Time::now();
+  core::NavigationSupervisor& sup = *supervisor_;
+  sup.start(ros::Time::now().toSec());
   ros::Rate rate(params_.controller_frequency);
   while (nh_.ok())
   {
@@ -538,127 +427,88 @@ void Navigator::execute(const move_base_msgs::MoveBaseGoalConstPtr& goal_msg)
         {
           publishZero();
           ROS_ERROR("navigator: goal refused: %s", reason.c_str());
+          sup.abort(reason);
           server_->setAborted(emptyResult(), reason);
           return;
         }
         ROS_INFO("navigator: goal replaced by (%.2f, %.2f)", goal_global_.pose.position.x, goal_global_.pose.position.y);
         global_path_.clear();
-        first_cycle = true;
-        goal_blocked = false;
-        last_plan_ok = last_valid_cmd = ros::Time::now();
+        sup.start(ros::Time::now().toSec());
       }
       else
       {
         publishZero();
         ROS_INFO("navigator: goal cancelled");
+        sup.preempt();
         server_->setPreempted();
         return;
       }
     }
     const ros::Time now = ros::Time::now();
     // Global plan: at planner_frequency, when missing, and when the route became blocked.
-    const bool due = params_.planner_frequency > 0.0 && (now - last_plan_try).toSec() >= 1.0 / params_.planner_frequency;
-    if (global_path_.empty() || due || globalPlanBlocked())
+    if (sup.planDue(now.toSec(), !global_path_.empty()) || globalPlanBlocked())
     {
-      last_plan_try = now;
       std::string who;
-      if (planGlobal(reason))
+      const bool planned = planGlobal(reason);
+      const bool people_block = !planned && (goalBlockedByPerson(who) || routeBlockedByPeople(who));
+      const core::PlanDecision d = sup.onPlanAttempt(now.toSec(), planned, people_block, who, reason);
+      switch (d.outcome)
       {
-        last_plan_ok = now;
-        goal_blocked = false;
-      }
-      else if (goalBlockedByPerson(who) || routeBlockedByPeople(who))
-      {
-        // People on the goal or across the route (a person in a door) are no reason to give up nor
-        // to drive at them: wait, replan at planner_frequency, abort only after people_blocked_patience.
-        if (!goal_blocked)
-        {
-          ROS_INFO("navigator: no global plan (%s) with %s; waiting (up to people_blocked_patience %.0f s)",
-                   reason.c_str(), who.c_str(), params_.people_blocked_patience);
-          people_wait_since = now;
-        }
-        goal_blocked = true;
-        global_path_.clear();
-        // planner_patience for a plain failure starts only when the wait for people ends (the person
-        // who left may still be in the global costmap for a moment).
-        last_plan_ok = now;
-        if ((now - people_wait_since).toSec() > params_.people_blocked_patience)
-        {
-          publishZero();
-          server_->setAborted(emptyResult(), "no global plan for people_blocked_patience (" + who + "): " + reason);
-          return;
-        }
-      }
-      else
-      {
-        goal_blocked = false;
-        ROS_WARN_THROTTLE(1.0, "navigator: global planning failed: %s", reason.c_str());
-        if (global_path_.empty() || globalPlanBlocked())
+        case core::PlanDecision::Outcome::kPlanned:
+          break;
+        case core::PlanDecision::Outcome::kWaitingForPeople:
+          // People on the goal or across the route: stand, replan at planner_frequency.
+          if (d.wait_began)
+            ROS_INFO("navigator: no global plan (%s) with %s; waiting (up to people_blocked_patience %.0f s)",
+                     reason.c_str(), who.c_str(), params_.people_blocked_patience);
           global_path_.clear();
-        if ((now - last_plan_ok).toSec() > params_.planner_patience)
-        {
-          publishZero();
-          server_->setAborted(emptyResult(), "no global plan for planner_patience: " + reason);
-          return;
-        }
+          break;
+        case core::PlanDecision::Outcome::kFailed:
+          ROS_WARN_THROTTLE(1.0, "navigator: global planning failed: %s", reason.c_str());
+          if (global_path_.empty() || globalPlanBlocked())
+            global_path_.clear();
+          break;
       }
-    }
-    const std::string stale = staleReason(now);
-    core::PlanResult result;
-    if (!stale.empty())
-    {
-      publishZero();
-      ROS_WARN_THROTTLE(1.0, "navigator: watchdog, robot stopped: %s", stale.c_str());
-      result.reason = stale;
-    }
-    else if (global_path_.empty())
-    {
-      publishZero();
-      result.reason = "waiting for a global plan";
-      if (goal_blocked)
+      if (d.abort)
       {
-        result.status = core::PlanStatus::kWaitingForPeople;  // a valid stop, not a failure
-        last_valid_cmd = now;
+        publishZero();
+        server_->setAborted(emptyResult(), d.reason);
+        return;
       }
     }
+    const bool first_cycle = sup.firstCycle();
+    const core::CycleDecision c = sup.onCycle(now.toSec(), staleReason(now), !global_path_.empty(),
+                                              [&] { return controlOnce(first_cycle); });
+    if (c.command == core::CycleDecision::Command::kDrive)
+      publishCommand(c.result.v, c.result.w);
     else
-    {
-      result = controlOnce(first_cycle);
-      first_cycle = false;
-      switch (result.status)
-      {
-        case core::PlanStatus::kGoalReached:
-          publishZero();
-          ROS_INFO("navigator: goal reached");
-          server_->setSucceeded(emptyResult(), "goal reached");
-          return;
-        case core::PlanStatus::kFollowing:
-        case core::PlanStatus::kRotatingToGoal:
-          publishCommand(result.v, result.w);
-          publishCommandLatency();
-          last_valid_cmd = now;
-          break;
-        case core::PlanStatus::kWaitingForPeople:
-          // Stopping for a person is a valid command: it does not count against controller_patience.
-          publishZero();
-          publishCommandLatency();
-          last_valid_cmd = now;
-          ROS_INFO_THROTTLE(2.0, "navigator: %s", result.reason.c_str());
-          break;
-        case core::PlanStatus::kNoAdmissibleTrajectory:
-        case core::PlanStatus::kInvalidInput:
-          publishZero();
-          ROS_WARN_THROTTLE(1.0, "navigator: zero command: %s", result.reason.c_str());
-          break;
-      }
-    }
-    if (result.status != core::PlanStatus::kFollowing && result.status != core::PlanStatus::kRotatingToGoal &&
-        result.status != core::PlanStatus::kWaitingForPeople && (now - last_valid_cmd).toSec() > params_.controller_patience)
-    {
       publishZero();
-      ROS_ERROR("navigator: aborting, no valid command for controller_patience (%.1f s): %s",
-                params_.controller_patience, result.reason.c_str());
-      server_->setAborted(emptyResult(), "no valid command for controller_patience: " + result.reason);
+    if (c.planned_command)
+      publishCommandLatency();
+    switch (c.note)
+    {
+      case core::CycleDecision::Note::kNone:
+        break;
+      case core::CycleDecision::Note::kWatchdog:
+        ROS_WARN_THROTTLE(1.0, "navigator: watchdog, robot stopped: %s", c.result.reason.c_str());
+        break;
+      case core::CycleDecision::Note::kWaitingForPeople:
+        ROS_INFO_THROTTLE(2.0, "navigator: %s", c.result.reason.c_str());
+        break;
+      case core::CycleDecision::Note::kZeroCommand:
+        ROS_WARN_THROTTLE(1.0, "navigator: zero command: %s", c.result.reason.c_str());
+        break;
+    }
+    if (c.state == core::GoalState::kSucceeded)
+    {
+      ROS_INFO("navigator: goal reached");
+      server_->setSucceeded(emptyResult(), c.reason);
+      return;
+    }
+    if (c.state == core::GoalState::kAborted)
+    {
+      ROS_ERROR("navigator: aborting: %s (controller_patience %.1f s)", c.reason.c_str(), params_.controller_patience);
+      server_->setAborted(emptyResult(), c.reason);
       return;
     }
     move_base_msgs::MoveBaseFeedback feedback;
@@ -667,6 +517,7 @@ void Navigator::execute(const move_base_msgs::MoveBaseGoalConstPtr& goal_msg)
     rate.sleep();
   }
   publishZero();
+  sup.abort("navigator shutting down");
   server_->setAborted(emptyResult(), "navigator shutting down");
 }
 

@@ -1,9 +1,15 @@
-#include <cmath>
 #include "dwa_social/ros/parameters.h"
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "dwa_social/core/critic_factory.h"
 
 #include "dwa_social/core/replan_policy.h"
 #include "dwa_social/core/validation.h"
 #include "social_layer/ros/parameters.h"
+#include "social_layer/ros/people_conversion.h"
 
 namespace dwa_social
 {
@@ -11,19 +17,90 @@ namespace ros_glue
 {
 namespace sp = social_layer::params;
 
+namespace
+{
+// A critic's own parameters: `<critic>/<key>` in the YAML.
+struct CriticParam
+{
+  const char* critic;
+  const char* key;
+  double core::PlannerParams::*field;  // a direct member of PlannerParams, or nullptr for the scale
+  double core::CriticWeights::*weight;  // the scale's member of CriticWeights, or nullptr
+};
+
+const std::vector<CriticParam>& criticParams()
+{
+  using P = core::PlannerParams;
+  using W = core::CriticWeights;
+  static const std::vector<CriticParam> table = {
+    { "oscillation", "reset_dist", &P::oscillation_reset_dist, nullptr },
+    { "oscillation", "reset_angle", &P::oscillation_reset_angle, nullptr },
+    { "heading", "scale", nullptr, &W::heading },
+    { "heading", "carrot_distance", &P::carrot_distance, nullptr },
+    { "clearance", "scale", nullptr, &W::clearance },
+    { "velocity", "scale", nullptr, &W::velocity },
+    { "social", "scale", nullptr, &W::social },
+    { "social", "norm_floor", &P::social_norm_floor, nullptr },
+    { "path", "scale", nullptr, &W::path },
+    { "path", "norm_floor", &P::path_norm_floor, nullptr },
+    { "predicted_social", "scale", nullptr, &W::predicted_social },
+    { "smoothness", "scale", nullptr, &W::smoothness },
+    { "passing", "scale", nullptr, &W::passing },
+    { "passing", "offset", &P::passing_offset, nullptr },
+    { "progress", "scale", nullptr, &W::progress },
+    { "progress", "norm_floor", &P::progress_norm_floor, nullptr },
+  };
+  return table;
+}
+
+// The `critics` list: a YAML sequence of critic names.
+std::vector<std::string> getStringList(const ros::NodeHandle& nh, const std::string& key,
+                                       const std::vector<std::string>& default_value)
+{
+  XmlRpc::XmlRpcValue v;
+  if (!nh.hasParam(key) || !nh.getParam(key, v))
+    return default_value;
+  const std::string name = sp::fullName(nh, key);
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray)
+    throw std::invalid_argument("parameter " + name + " must be a list of names");
+  std::vector<std::string> out;
+  for (int i = 0; i < v.size(); ++i)
+  {
+    if (v[i].getType() != XmlRpc::XmlRpcValue::TypeString)
+      throw std::invalid_argument("parameter " + name + " must be a list of names (entry " + std::to_string(i) +
+                                  " is not a string)");
+    out.push_back(static_cast<std::string>(v[i]));
+  }
+  return out;
+}
+}  // namespace
+
+const std::set<std::string>& legacyWeightKeys()
+{
+  // dynamic_reconfigure's names of the scales (cfg/DWASocial.cfg), which it also writes back to the
+  // parameter server; read only when `<critic>/scale` is absent.
+  static const std::set<std::string> keys = { "heading_weight", "clearance_weight", "velocity_weight",
+                                              "social_weight", "path_weight", "predicted_social_weight",
+                                              "smoothness_weight", "passing_weight", "progress_weight" };
+  return keys;
+}
+
 const std::set<std::string>& plannerKeys()
 {
-  static const std::set<std::string> keys = {
-    "min_vel_x", "max_vel_x", "max_vel_theta", "acc_lim_x", "acc_lim_theta", "decel_lim_x", "decel_lim_theta",
-    "sim_time", "sim_granularity", "angular_sim_granularity", "vx_samples", "vth_samples", "heading_weight",
-    "clearance_weight", "velocity_weight", "social_weight", "path_weight", "xy_goal_tolerance", "yaw_goal_tolerance",
-    "latch_xy_goal_tolerance", "rotate_gain", "clearance_max", "carrot_distance", "social_norm_floor",
-    "path_norm_floor", "oscillation_reset_dist", "oscillation_reset_angle", "unknown_is_lethal",
-    "predicted_social_weight", "prediction_horizon", "predicted_social_margin", "predicted_social_norm_floor",
-    "smoothness_weight", "passing_weight", "passing_offset", "yield_distance", "jerk_lim_theta",
-    "progress_weight", "progress_norm_floor", "stall_time", "stall_relax_factor", "stall_min_scale",
-    "stall_resume_distance", "evade_people"
-  };
+  static const std::set<std::string> keys = [] {
+    std::set<std::string> k = {
+      "min_vel_x", "max_vel_x", "max_vel_theta", "acc_lim_x", "acc_lim_theta", "decel_lim_x", "decel_lim_theta",
+      "sim_time", "sim_granularity", "angular_sim_granularity", "vx_samples", "vth_samples", "xy_goal_tolerance",
+      "yaw_goal_tolerance", "latch_xy_goal_tolerance", "rotate_gain", "clearance_max", "unknown_is_lethal",
+      "prediction_horizon", "predicted_social_margin", "yield_distance",
+      "jerk_lim_theta", "stall_time", "stall_relax_factor", "stall_min_scale", "stall_resume_distance",
+      "evade_people", "critics"
+    };
+    for (const std::string& c : core::knownCritics())
+      k.insert(c);
+    k.insert(legacyWeightKeys().begin(), legacyWeightKeys().end());
+    return k;
+  }();
   return keys;
 }
 
@@ -48,30 +125,37 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   r.angular_sim_granularity = sp::getDouble(nh, "angular_sim_granularity", r.angular_sim_granularity);
   p.vx_samples = sp::getInt(nh, "vx_samples", p.vx_samples);
   p.vth_samples = sp::getInt(nh, "vth_samples", p.vth_samples);
-  auto& w = p.weights;
-  w.heading = sp::getDouble(nh, "heading_weight", w.heading);
-  w.clearance = sp::getDouble(nh, "clearance_weight", w.clearance);
-  w.velocity = sp::getDouble(nh, "velocity_weight", w.velocity);
-  w.social = sp::getDouble(nh, "social_weight", w.social);
-  w.path = sp::getDouble(nh, "path_weight", w.path);
-  w.predicted_social = sp::getDouble(nh, "predicted_social_weight", w.predicted_social);
-  w.smoothness = sp::getDouble(nh, "smoothness_weight", w.smoothness);
-  w.passing = sp::getDouble(nh, "passing_weight", w.passing);
-  w.progress = sp::getDouble(nh, "progress_weight", w.progress);
+  p.critics = getStringList(nh, "critics", p.critics);
+  // Each critic's namespace: `<critic>/scale` (else the legacy / dynamic_reconfigure `<critic>_weight`)
+  // and its own parameters; unknown keys there are refused like everywhere.
+  std::map<std::string, std::set<std::string>> critic_keys;
+  for (const CriticParam& c : criticParams())
+    critic_keys[c.critic].insert(c.key);
+  critic_keys["predicted_social"].insert("norm_floor");  // PredictionParams::norm_floor, read below
+  for (const auto& entry : critic_keys)
+    sp::checkKeys(ros::NodeHandle(nh, entry.first), entry.second, {});
+  for (const CriticParam& c : criticParams())
+  {
+    const ros::NodeHandle cnh(nh, c.critic);
+    if (c.weight)
+    {
+      double& w = p.weights.*c.weight;
+      w = sp::getDouble(nh, std::string(c.critic) + "_weight", w);
+      w = sp::getDouble(cnh, c.key, w);
+    }
+    else
+    {
+      double& v = p.*c.field;
+      v = sp::getDouble(cnh, c.key, v);
+    }
+  }
   auto& g = p.goal;
   g.xy_goal_tolerance = sp::getDouble(nh, "xy_goal_tolerance", g.xy_goal_tolerance);
   g.yaw_goal_tolerance = sp::getDouble(nh, "yaw_goal_tolerance", g.yaw_goal_tolerance);
   g.latch_xy_goal_tolerance = sp::getBool(nh, "latch_xy_goal_tolerance", g.latch_xy_goal_tolerance);
   g.rotate_gain = sp::getDouble(nh, "rotate_gain", g.rotate_gain);
   p.clearance_max = sp::getDouble(nh, "clearance_max", p.clearance_max);
-  p.carrot_distance = sp::getDouble(nh, "carrot_distance", p.carrot_distance);
-  p.social_norm_floor = sp::getDouble(nh, "social_norm_floor", p.social_norm_floor);
-  p.path_norm_floor = sp::getDouble(nh, "path_norm_floor", p.path_norm_floor);
-  p.progress_norm_floor = sp::getDouble(nh, "progress_norm_floor", p.progress_norm_floor);
-  p.oscillation_reset_dist = sp::getDouble(nh, "oscillation_reset_dist", p.oscillation_reset_dist);
-  p.oscillation_reset_angle = sp::getDouble(nh, "oscillation_reset_angle", p.oscillation_reset_angle);
   p.unknown_is_lethal = sp::getBool(nh, "unknown_is_lethal", p.unknown_is_lethal);
-  p.passing_offset = sp::getDouble(nh, "passing_offset", p.passing_offset);
   p.yield_distance = sp::getDouble(nh, "yield_distance", p.yield_distance);
   p.jerk_lim_theta = sp::getDouble(nh, "jerk_lim_theta", p.jerk_lim_theta);
   p.evade_people = sp::getBool(nh, "evade_people", p.evade_people);
@@ -82,7 +166,7 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   auto& pr = p.prediction;
   pr.horizon = sp::getDouble(nh, "prediction_horizon", pr.horizon);
   pr.margin = sp::getDouble(nh, "predicted_social_margin", pr.margin);
-  pr.norm_floor = sp::getDouble(nh, "predicted_social_norm_floor", pr.norm_floor);
+  pr.norm_floor = sp::getDouble(ros::NodeHandle(nh, "predicted_social"), "norm_floor", pr.norm_floor);
   p.control_period = control_period;
   try
   {
@@ -167,6 +251,48 @@ NavigatorParams loadNavigatorParams(const ros::NodeHandle& nh)
     throw std::invalid_argument(nh.getNamespace() + ": " + e.what());
   }
   return p;
+}
+
+dwa_social::DWASocialConfig toConfig(const core::PlannerParams& p)
+{
+  dwa_social::DWASocialConfig c = dwa_social::DWASocialConfig::__getDefault__();
+  c.heading_weight = p.weights.heading;
+  c.clearance_weight = p.weights.clearance;
+  c.velocity_weight = p.weights.velocity;
+  c.social_weight = p.weights.social;
+  c.path_weight = p.weights.path;
+  c.predicted_social_weight = p.weights.predicted_social;
+  c.smoothness_weight = p.weights.smoothness;
+  c.passing_weight = p.weights.passing;
+  c.max_vel_x = p.limits.max_vel_x;
+  c.max_vel_theta = p.limits.max_vel_theta;
+  c.sim_time = p.rollout.sim_time;
+  c.vx_samples = p.vx_samples;
+  c.vth_samples = p.vth_samples;
+  return c;
+}
+
+social_layer::core::PersonalSpaceParams costmapPersonalSpace(const ros::NodeHandle& costmap_nh,
+                                                             const std::string& plugin_type, const std::string& host)
+{
+  XmlRpc::XmlRpcValue plugins;
+  if (costmap_nh.getParam("plugins", plugins) && plugins.getType() == XmlRpc::XmlRpcValue::TypeArray)
+    for (int i = 0; i < plugins.size(); ++i)
+    {
+      XmlRpc::XmlRpcValue& pl = plugins[i];
+      if (pl.getType() == XmlRpc::XmlRpcValue::TypeStruct && pl.hasMember("type") && pl.hasMember("name") &&
+          pl["type"].getType() == XmlRpc::XmlRpcValue::TypeString &&
+          pl["name"].getType() == XmlRpc::XmlRpcValue::TypeString && static_cast<std::string>(pl["type"]) == plugin_type)
+      {
+        const ros::NodeHandle layer_nh(costmap_nh, static_cast<std::string>(pl["name"]));
+        ROS_INFO("%s: people prediction uses the personal-space parameters of '%s'", host.c_str(),
+                 layer_nh.getNamespace().c_str());
+        return social_layer::loadSocialLayerParams(layer_nh).personal_space;
+      }
+    }
+  ROS_WARN("%s: the costmap '%s' has no %s; the people prediction uses the default personal-space parameters",
+           host.c_str(), costmap_nh.getNamespace().c_str(), plugin_type.c_str());
+  return social_layer::core::PersonalSpaceParams{};
 }
 
 core::PlannerParams applyReconfigure(core::PlannerParams p, const dwa_social::DWASocialConfig& c)

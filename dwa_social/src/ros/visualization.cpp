@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+
 namespace dwa_social
 {
 namespace ros_glue
@@ -16,8 +19,9 @@ geometry_msgs::PoseStamped poseStamped(double x, double y, double yaw, const std
   p.header = header;
   p.pose.position.x = x;
   p.pose.position.y = y;
-  p.pose.orientation.z = std::sin(yaw / 2.0);
-  p.pose.orientation.w = std::cos(yaw / 2.0);
+  tf2::Quaternion q;
+  q.setRPY(0.0, 0.0, yaw);
+  p.pose.orientation = tf2::toMsg(q);
   return p;
 }
 }  // namespace
@@ -101,7 +105,10 @@ visualization_msgs::MarkerArray candidateMarkers(const core::Planner& planner, c
   return out;
 }
 
-std_msgs::Float64MultiArray criticScores(const core::Planner& planner, const core::PlanResult& result)
+namespace
+{
+// The breakdown of candidate `index` (layout in dwa_social/README.md); no data when it is none.
+std_msgs::Float64MultiArray scoresOf(const core::Planner& planner, int index, double v, double w)
 {
   std_msgs::Float64MultiArray msg;
   const core::ScoreTable& table = planner.table();
@@ -117,20 +124,34 @@ std_msgs::Float64MultiArray criticScores(const core::Planner& planner, const cor
   msg.layout.dim[1].label = "raw,normalised,contribution";
   msg.layout.dim[1].size = 3;
   msg.layout.dim[1].stride = 3;
-  const int best = result.best;
-  if (best < 0 || static_cast<std::size_t>(best) >= table.candidates() || table.critics() != scorer.size())
+  if (index < 0 || static_cast<std::size_t>(index) >= table.candidates() || table.critics() != scorer.size())
     return msg;
-  const auto i = static_cast<std::size_t>(best);
+  const auto i = static_cast<std::size_t>(index);
   for (std::size_t c = 0; c < scorer.size(); ++c)
   {
     msg.data.push_back(table.raw(i, c));
     msg.data.push_back(table.normalised(i, c));
     msg.data.push_back(table.contribution(i, c));
   }
-  msg.data.push_back(result.v);
-  msg.data.push_back(result.w);
+  msg.data.push_back(v);
+  msg.data.push_back(w);
   msg.data.push_back(table.rejected(i) ? 0.0 : table.total(i));
   return msg;
+}
+}  // namespace
+
+std_msgs::Float64MultiArray criticScores(const core::Planner& planner, const core::PlanResult& result)
+{
+  return scoresOf(planner, result.best, result.v, result.w);
+}
+
+std_msgs::Float64MultiArray runnerUpScores(const core::Planner& planner, const core::PlanResult& result)
+{
+  const int k = planner.table().runnerUp(result.best);
+  if (k < 0 || static_cast<std::size_t>(k) >= planner.candidates().size())
+    return scoresOf(planner, -1, 0.0, 0.0);
+  const core::Trajectory& t = planner.candidates()[static_cast<std::size_t>(k)];
+  return scoresOf(planner, k, t.v, t.w);
 }
 
 }  // namespace ros_glue

@@ -13,12 +13,13 @@
 
 namespace
 {
-// The "key: value" lines of one top-level block (2-space indented) of the YAML; comments skipped.
+// The "key: value" lines of one top-level block (2-space indented) of the YAML, and of its nested
+// namespaces (4-space indented, as "namespace/key": a critic's parameters); comments skipped.
 std::map<std::string, std::string> block(const std::string& path, const std::string& name)
 {
   std::ifstream in(path);
   std::map<std::string, std::string> out;
-  std::string line;
+  std::string line, ns;
   bool inside = false;
   while (std::getline(in, line))
   {
@@ -29,12 +30,21 @@ std::map<std::string, std::string> block(const std::string& path, const std::str
       inside = line.rfind(name + ":", 0) == 0;
       continue;
     }
-    if (!inside || line.rfind("  ", 0) != 0 || line[2] == ' ' || line[2] == '#')
+    const std::size_t indent = line.find_first_not_of(' ');
+    if (!inside || indent == std::string::npos || line[indent] == '#' || (indent != 2 && indent != 4))
       continue;
     const auto colon = line.find(':');
     std::string value = line.substr(colon + 1);
     value.erase(0, value.find_first_not_of(' '));
-    out[line.substr(2, colon - 2)] = value;
+    const std::string key = line.substr(indent, colon - indent);
+    if (indent == 2)
+    {
+      ns = value.empty() ? key : "";  // "heading:" opens a namespace
+      if (!value.empty())
+        out[key] = value;
+    }
+    else if (!ns.empty())
+      out[ns + "/" + key] = value;
   }
   return out;
 }
@@ -73,40 +83,46 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "angular_sim_granularity", d.rollout.angular_sim_granularity },
     { "vx_samples", d.vx_samples },
     { "vth_samples", d.vth_samples },
-    { "heading_weight", d.weights.heading },
-    { "clearance_weight", d.weights.clearance },
-    { "velocity_weight", d.weights.velocity },
-    { "social_weight", d.weights.social },
-    { "path_weight", d.weights.path },
+    { "heading/scale", d.weights.heading },
+    { "clearance/scale", d.weights.clearance },
+    { "velocity/scale", d.weights.velocity },
+    { "social/scale", d.weights.social },
+    { "path/scale", d.weights.path },
     { "xy_goal_tolerance", d.goal.xy_goal_tolerance },
     { "yaw_goal_tolerance", d.goal.yaw_goal_tolerance },
     { "latch_xy_goal_tolerance", d.goal.latch_xy_goal_tolerance ? 1.0 : 0.0 },
     { "rotate_gain", d.goal.rotate_gain },
     { "clearance_max", d.clearance_max },
-    { "carrot_distance", d.carrot_distance },
-    { "social_norm_floor", d.social_norm_floor },
-    { "path_norm_floor", d.path_norm_floor },
-    { "oscillation_reset_dist", d.oscillation_reset_dist },
-    { "oscillation_reset_angle", d.oscillation_reset_angle },
+    { "heading/carrot_distance", d.carrot_distance },
+    { "social/norm_floor", d.social_norm_floor },
+    { "path/norm_floor", d.path_norm_floor },
+    { "oscillation/reset_dist", d.oscillation_reset_dist },
+    { "oscillation/reset_angle", d.oscillation_reset_angle },
     { "unknown_is_lethal", d.unknown_is_lethal ? 1.0 : 0.0 },
-    { "predicted_social_weight", d.weights.predicted_social },
+    { "predicted_social/scale", d.weights.predicted_social },
     { "prediction_horizon", d.prediction.horizon },
     { "predicted_social_margin", d.prediction.margin },
-    { "predicted_social_norm_floor", d.prediction.norm_floor },
-    { "smoothness_weight", d.weights.smoothness },
-    { "passing_weight", d.weights.passing },
-    { "passing_offset", d.passing_offset },
+    { "predicted_social/norm_floor", d.prediction.norm_floor },
+    { "smoothness/scale", d.weights.smoothness },
+    { "passing/scale", d.weights.passing },
+    { "passing/offset", d.passing_offset },
     { "yield_distance", d.yield_distance },
     { "jerk_lim_theta", d.jerk_lim_theta },
-    { "progress_weight", d.weights.progress },
-    { "progress_norm_floor", d.progress_norm_floor },
+    { "progress/scale", d.weights.progress },
+    { "progress/norm_floor", d.progress_norm_floor },
     { "stall_time", d.stall.stall_time },
     { "stall_relax_factor", d.stall.relax_factor },
     { "stall_min_scale", d.stall.min_scale },
     { "stall_resume_distance", d.stall.resume_distance },
     { "evade_people", d.evade_people ? 1.0 : 0.0 },
   };
-  EXPECT_EQ(y.size(), expected.size()) << "navigator.yaml has keys the struct does not know (or lacks some)";
+  // The critic list: today's objective in scoring order (the struct's default).
+  ASSERT_EQ(y.count("critics"), 1u) << "navigator.yaml lacks critics";
+  std::string list;
+  for (const std::string& c : d.critics)
+    list += (list.empty() ? "[" : ", ") + c;
+  EXPECT_EQ(y.at("critics"), list + "]");
+  EXPECT_EQ(y.size(), expected.size() + 1) << "navigator.yaml has keys the struct does not know (or lacks some)";
   for (const auto& kv : expected)
     EXPECT_DOUBLE_EQ(num(y, kv.first), kv.second) << kv.first;
 }

@@ -2,9 +2,10 @@
 // (social_layer::CostmapHost), the A* global planner and the DWA core; action server `move_base`
 // (move_base_msgs/MoveBaseAction) and topic `move_base_simple/goal`; publishes cmd_vel, ~global_plan,
 // ~local_plan, ~candidate_trajectories, ~critic_scores. A watchdog stops the robot (zero cmd_vel) on
-// stale odom, scan or local costmap. People (human_tracker/People on ~people_topic) are transformed into
-// the local costmap's frame at their stamp and handed to the DWA's people prediction every cycle.
-// Thin glue: every decision is the core's.
+// stale odom, scan, people or local costmap. People (human_tracker/People on ~people_topic) are brought
+// into the local costmap's frame (social_layer::peopleInFrame) and handed to the DWA's people prediction
+// every cycle. Glue: the goal lifecycle is core::NavigationSupervisor's, the watchdog
+// core::staleInputReason's, planning the cores'; this class does the I/O.
 #pragma once
 
 #include <memory>
@@ -13,7 +14,6 @@
 #include <vector>
 
 #include <actionlib/server/simple_action_server.h>
-#include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <human_tracker/People.h>
 #include <move_base_msgs/MoveBaseAction.h>
@@ -23,12 +23,17 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
-#include "dwa_social/DWASocialConfig.h"
 #include "dwa_social/core/global_planner.h"
+#include "dwa_social/core/input_watchdog.h"
+#include "dwa_social/core/navigation_supervisor.h"
+#include "dwa_social/core/people_track.h"
 #include "dwa_social/core/planner.h"
 #include "dwa_social/core/replan_policy.h"
 #include "dwa_social/ros/parameters.h"
+#include "dwa_social/ros/plan_transform.h"
+#include "dwa_social/ros/planner_reconfigure.h"
 #include "social_layer/ros/costmap_host.h"
+#include "social_layer/ros/people_conversion.h"
 
 namespace dwa_social
 {
@@ -49,9 +54,8 @@ private:
   void peopleCallback(const human_tracker::People::ConstPtr& msg);
   //! The people for this cycle with their ages at `now` (empty when none or older than people_timeout).
   std::vector<core::PredictedPerson> peopleAt(const ros::Time& now) const;
-  void reconfigure(dwa_social::DWASocialConfig& config, uint32_t level);
 
-  //! Why the robot must not drive now ("" when odom, scan and the local costmap are fresh).
+  //! Why the robot must not drive now ("" when odom, scan, people and the local costmap are fresh).
   std::string staleReason(const ros::Time& now) const;
   //! Goal in the global costmap frame; false with a reason when it cannot be transformed / is invalid.
   bool toGlobalFrame(const geometry_msgs::PoseStamped& in, geometry_msgs::PoseStamped& out, std::string& reason);
@@ -84,9 +88,11 @@ private:
   std::unique_ptr<core::Planner> planner_;
   std::unique_ptr<core::GlobalPlanner> global_planner_;
   core::ReplanPolicy replan_policy_;
-  std::unique_ptr<dynamic_reconfigure::Server<dwa_social::DWASocialConfig>> reconfigure_;
+  std::unique_ptr<core::NavigationSupervisor> supervisor_;  // goal lifecycle (only the action thread)
+  std::unique_ptr<ros_glue::PlannerReconfigure> reconfigure_;
 
   ros::Publisher cmd_pub_, global_plan_pub_, local_plan_pub_, candidates_pub_, scores_pub_, action_goal_pub_;
+  ros::Publisher runner_up_pub_;  // ~critic_scores_runner_up (only when subscribed)
   ros::Publisher cycle_time_pub_;  // ~cycle_time, std_msgs/Float64, s
   ros::Publisher cmd_latency_pub_;  // ~cmd_latency, std_msgs/Float64, s (scan stamp -> cmd_vel publish)
   double command_observation_stamp_ = -1.0;  // s, newest scan in the local costmap of the last controlOnce
@@ -97,10 +103,8 @@ private:
   double odom_v_ = 0.0, odom_w_ = 0.0;
   ros::Time odom_stamp_, scan_stamp_;
   bool have_odom_ = false, have_scan_ = false;
-  std::vector<social_layer::core::PersonState> people_;  // local costmap frame, at people_stamp_
-  ros::Time people_stamp_;
-  ros::Time people_received_;  // ROS time the last People message was taken (the watchdog)
-  bool have_people_ = false;
+  core::PeopleTrack people_;  // local costmap frame; ROS time of stamp and reception (the watchdog)
+  social_layer::PeopleProblems people_problems_{ "navigator" };
 
   geometry_msgs::PoseStamped goal_global_;
   core::Path2 global_path_;  // global frame

@@ -11,13 +11,18 @@
 #include "dwa_social/DWASocialConfig.h"
 #include "dwa_social/core/global_planner.h"
 #include "dwa_social/core/planner_params.h"
+#include "social_layer/core/personal_space_params.h"
 
 namespace dwa_social
 {
 namespace ros_glue
 {
-//! Keys of the DWA planner namespace (e.g. ~DWASocialPlannerROS).
+//! Keys of the DWA planner namespace (e.g. ~DWASocialPlannerROS): the flat ones, `critics`, one
+//! namespace per critic (`<critic>/scale`, `<critic>/<param>`) and legacyWeightKeys().
 const std::set<std::string>& plannerKeys();
+//! `<critic>_weight`: dynamic_reconfigure's names of the scales (it writes them back to the parameter
+//! server), read as a critic's scale only when `<critic>/scale` is absent.
+const std::set<std::string>& legacyWeightKeys();
 
 //! Read the DWA parameters under `nh`; `control_period` (s) comes from the host's controller_frequency.
 //! prediction.personal_space keeps its defaults: the host sets the social layer's values.
@@ -25,6 +30,17 @@ const std::set<std::string>& plannerKeys();
 //! @throws std::invalid_argument naming the parameter.
 core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_period,
                                       const std::set<std::string>& host_keys = {});
+
+//! The live-tunable subset of `p` as a dynamic_reconfigure config (the server's start: a valid YAML
+//! value is never replaced by a .cfg default).
+dwa_social::DWASocialConfig toConfig(const core::PlannerParams& p);
+
+//! The personal-space model of the people prediction: the parameters of the first plugin of type
+//! `plugin_type` listed under `costmap_nh`'s `plugins` (the social layer's YAML keys), or the model's
+//! defaults when there is none (a warning naming `host`). @throws std::invalid_argument naming a bad key.
+social_layer::core::PersonalSpaceParams costmapPersonalSpace(const ros::NodeHandle& costmap_nh,
+                                                             const std::string& plugin_type,
+                                                             const std::string& host);
 
 //! The live-tunable subset of `p` replaced by a dynamic_reconfigure config (shared by the navigator and
 //! the nav_core adapter; the caller validates through Planner::setParams).

@@ -25,6 +25,9 @@ nav_msgs::Path toPath(const core::Path2& path, const std_msgs::Header& header);
 nav_msgs::Path toPath(const core::Trajectory& traj, const std_msgs::Header& header);
 visualization_msgs::MarkerArray candidateMarkers(const core::Planner& planner, const std_msgs::Header& header);
 std_msgs::Float64MultiArray criticScores(const core::Planner& planner, const core::PlanResult& result);
+//! The same breakdown for the runner-up: the best admissible candidate the chosen one beat
+//! (ScoreTable::runnerUp; its own v, w and G in the command row); no data when there is none.
+std_msgs::Float64MultiArray runnerUpScores(const core::Planner& planner, const core::PlanResult& result);
 
 }  // namespace ros_glue
 }  // namespace dwa_social
