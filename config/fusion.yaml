@@ -16,7 +16,7 @@ tf_timeout: 0.05
 
 # --- motion and measurement model ------------------------------------------------------------------
 # sigma_a: white-acceleration noise of the constant-velocity model (per axis). m/s^2, > 0. Default 1.0.
-sigma_a: 1.0
+sigma_a: 0.3
 # r_lidar_std: position standard deviation of a LiDAR leg detection; R_lidar = r_lidar_std^2 I.
 # m, > 0. Default 0.12.
 r_lidar_std: 0.12
@@ -25,7 +25,9 @@ r_lidar_std: 0.12
 r_camera_std: 0.2
 # use_detection_covariance: use each detection's own covariance instead of R_lidar / R_camera (falls
 # back to them for a non-finite or non-positive-definite covariance). bool. Default false.
-use_detection_covariance: false
+use_detection_covariance: true
+lidar_extra_std: 0.15
+camera_extra_std: 0.03
 # initial_velocity_std: velocity standard deviation of a new track. m/s, > 0. Default 1.0.
 initial_velocity_std: 1.0
 
@@ -35,15 +37,17 @@ initial_velocity_std: 1.0
 gate_probability: 0.99
 # confirm_hits: detections that confirm a tentative track (one LiDAR plus one camera detection
 # agreeing confirm at once). integer >= 1. Default 3.
-confirm_hits: 3
+confirm_hits: 5
+confirm_min_confidence: 0.45
 # max_age: a confirmed track without detections for this long is deleted. s, > 0. Default 1.0.
 max_age: 1.0
+static_max_age: 2.0
 # tentative_max_age: a tentative track without detections for this long is deleted. s, > 0.
 # Default 0.5.
 tentative_max_age: 0.5
 # max_position_std: a track whose position standard deviation (worst axis) exceeds this is deleted.
 # m, > 0. Default 1.0.
-max_position_std: 1.0
+max_position_std: 1.5
 # confidence_smoothing: weight of a new detection's confidence in a track's running confidence.
 # (0, 1]. Default 0.3.
 confidence_smoothing: 0.3
@@ -55,6 +59,7 @@ confidence_smoothing: 0.3
 # detections of the same object (so no new track starts there) and dies like a tentative track once
 # the LiDAR stops seeing it; a camera detection restores it. integer >= 0 (0 disables). Default 5.
 camera_miss_limit: 5
+camera_occlusion_radius: 0.25
 # camera_hfov_deg: horizontal field of view of the colour camera. deg, (0, 180). Default 69.0
 # (RealSense D435 colour).
 camera_hfov_deg: 69.0

@@ -73,7 +73,7 @@ def test_camera_hit_resets_camera_misses_and_restores_rejected_track():
 
 
 def test_tentative_and_confirmed_tracks_expire_after_their_max_age():
-    params = TrackerParams(max_age=1.0, tentative_max_age=0.5, confirm_hits=2)
+    params = TrackerParams(max_age=1.0, tentative_max_age=0.5, confirm_hits=2, static_max_age=1.0)
     t = make_track(params)
     assert t.deletion_reason(10.5) is None
     assert t.deletion_reason(10.51) == DELETED_MAX_AGE
@@ -133,3 +133,30 @@ def test_track_reusing_a_filter_starts_from_its_own_detection():
     np.testing.assert_array_equal(new.x, [-1.0, 0.5, 0.0, 0.0])
     np.testing.assert_array_equal(new.P[:2, :2], R)
     assert new.hits == 1 and new.sources == SOURCE_CAMERA
+
+
+def test_weak_hits_update_but_do_not_confirm():
+    params = TrackerParams(confirm_hits=3, confirm_min_confidence=0.45)
+    t = make_track(params, confidence=0.4)                  # a lone leg: half its leg probability
+    for k in range(5):
+        t.record_hit(10.1 + 0.1 * k, SOURCE_LIDAR, 0.4)
+    assert t.hits == 6 and t.strong_hits == 0 and not t.confirmed
+    t.record_hit(10.7, SOURCE_LIDAR, 0.95)                  # paired legs
+    t.record_hit(10.8, SOURCE_LIDAR, 0.45)                  # a lone leg of probability 0.9
+    assert t.strong_hits == 2 and not t.confirmed
+    t.record_hit(10.9, SOURCE_LIDAR, 0.9)
+    assert t.confirmed
+
+
+def test_confirmed_static_track_coasts_longer_than_a_moving_one():
+    params = TrackerParams(confirm_hits=1, confirm_min_confidence=0.0, max_age=1.0,
+                           static_max_age=2.0)
+    t = make_track(params)
+    assert t.is_static and t.max_age == 2.0
+    assert t.deletion_reason(11.9) is None and t.deletion_reason(12.01) == DELETED_MAX_AGE
+    t.update_motion_state(1.0)                              # walking
+    assert not t.is_static and t.max_age == 1.0 and t.deletion_reason(11.01) == DELETED_MAX_AGE
+    # static_max_age shorter than max_age never shortens a static track's life
+    assert make_track(TrackerParams(confirm_hits=1, max_age=1.0, static_max_age=0.5)).max_age == 1.0
+    # an unconfirmed (tentative) track keeps tentative_max_age whether static or not
+    assert make_track(TrackerParams(confirm_hits=3, tentative_max_age=0.5)).max_age == 0.5

@@ -78,7 +78,7 @@ def test_camera_detection_outside_gate_starts_its_own_track():
 
 
 def test_track_is_deleted_after_max_age_without_detections():
-    tr = Tracker(TrackerParams(confirm_hits=2, max_age=1.0, **IMMEDIATE))
+    tr = Tracker(TrackerParams(confirm_hits=2, max_age=1.0, static_max_age=1.0, **IMMEDIATE))
     tr.submit(lidar(0.0, (2.0, 0.0)))
     tr.submit(lidar(0.1, (2.0, 0.0)))
     assert len(tr.confirmed()) == 1
@@ -264,7 +264,8 @@ def test_nan_stamp_is_rejected():
 
 
 def test_detection_covariance_used_when_requested_and_bad_one_falls_back():
-    params = TrackerParams(confirm_hits=1, use_detection_covariance=True, **IMMEDIATE)
+    params = TrackerParams(confirm_hits=1, use_detection_covariance=True, lidar_extra_std=0.0,
+                           **IMMEDIATE)
     tr = Tracker(params)
     tr.submit(lidar(0.0, (2.0, 0.0), cov=np.eye(2) * 0.25))
     np.testing.assert_allclose(tr.tracks[0].P[:2, :2], np.eye(2) * 0.25)
@@ -311,7 +312,8 @@ def test_uncertain_track_is_deleted_by_covariance_growth_before_max_age():
 
 
 def test_filters_of_deleted_tracks_are_reused_by_new_tracks():
-    tr = Tracker(TrackerParams(confirm_hits=1, tentative_max_age=0.2, max_age=0.2, **IMMEDIATE))
+    tr = Tracker(TrackerParams(confirm_hits=1, tentative_max_age=0.2, max_age=0.2,
+                               static_max_age=0.2, **IMMEDIATE))
     tr.submit(lidar(0.0, (2.0, 0.0)))
     first_filter = tr.tracks[0].kf
     tr.submit(lidar(0.5))                               # the track expires

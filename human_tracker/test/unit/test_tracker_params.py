@@ -20,6 +20,8 @@ def test_defaults_are_valid():
     ("max_age", float("nan")), ("camera_hfov_deg", 200.0), ("camera_fov_margin_deg", 40.0),
     ("camera_min_range", 6.0), ("static_speed_enter", 0.5), ("reorder_window", 2.0),
     ("kalman_backend", "eigen"), ("confidence_smoothing", 0.0), ("camera_miss_limit", -1),
+    ("confirm_min_confidence", 1.5), ("confirm_min_confidence", -0.1), ("static_max_age", 0.0),
+    ("lidar_extra_std", -0.01), ("camera_extra_std", float("inf")), ("camera_occlusion_radius", -1.0),
 ])
 def test_out_of_range_value_is_refused_naming_the_key(key, value):
     with pytest.raises(ParameterError, match=key):

@@ -107,6 +107,20 @@ class MotEvaluator:
             num_misses=int(s["num_misses"]))
 
 
+def matched_distances(evaluator: "MotEvaluator") -> Dict[tuple, float]:
+    """Distance of every matched (frame index, true id) pair of ``evaluator``, m.
+
+    Frames are numbered in the order they were added, so two evaluators fed the same ground-truth
+    frames give comparable keys (e.g. to score runs on the pairs all of them matched).
+    """
+    events = evaluator._acc.mot_events
+    if events is None or not len(events):
+        return {}
+    matched = events[events["Type"].isin(["MATCH", "SWITCH"])]
+    frames = matched.index.get_level_values(0)
+    return {(int(f), int(o)): float(d) for f, o, d in zip(frames, matched["OId"], matched["D"])}
+
+
 def markdown_table(rows: Dict[str, MotSummary]) -> str:
     """Markdown table with one row per named run."""
     names = [f.name for f in fields(MotSummary)]

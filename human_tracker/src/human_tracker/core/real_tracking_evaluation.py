@@ -137,3 +137,52 @@ def replay(recording: str, scans: Sequence[Scan], stamps: Sequence[float],
                 if np.mean(on_person.get(tid, [False])) < TRUE_TRACK_FRACTION)
     duration = float(stamps[-1] - stamps[0]) if len(stamps) > 1 else 0.0
     return TrackingScores(recording, duration, scored, tracked, switches, len(confirmed_ids), false)
+
+
+@dataclass(frozen=True)
+class PooledScores:
+    """Figures of several replays together (the positive recordings, the empty-room lasers).
+
+    Attributes
+    ----------
+    tracked : float
+        Tracked labelled scans / scored labelled scans over the positive recordings (NaN: none).
+    id_switches : int
+        Over the positive recordings.
+    false_per_minute_positive : float
+        False confirmed tracks per minute of positive recording.
+    false_per_minute_laser : float
+        False confirmed tracks per minute per empty-room laser, pooled over the lasers.
+    worst_laser : float
+        The empty-room laser with the most false tracks per minute.
+    """
+
+    tracked: float
+    id_switches: int
+    false_per_minute_positive: float
+    false_per_minute_laser: float
+    worst_laser: float
+
+    def cost(self, tracked_goal: float = 0.95, false_goal: float = 1.0) -> float:
+        """Each goal's shortfall in units of its allowance, summed: ``(1 - tracked) / (1 - goal)
+        + false tracks per minute per laser / goal`` (the model-selection cost of
+        ``train_leg_classifier``); lower is better."""
+        return ((1.0 - self.tracked) / max(1.0 - tracked_goal, 1e-6)
+                + self.false_per_minute_laser / max(false_goal, 1e-6))
+
+
+def pooled(rows: Sequence[TrackingScores]) -> PooledScores:
+    """Pool per-recording scores: positive recordings (scored scans) and empty-room lasers."""
+    pos = [r for r in rows if r.scored_scans]
+    neg = [r for r in rows if not r.scored_scans]
+
+    def per_minute(group):
+        minutes = sum(r.duration for r in group) / 60.0
+        return sum(r.false_tracks for r in group) / minutes if minutes > 0 else float("nan")
+
+    scored = sum(r.scored_scans for r in pos)
+    return PooledScores(
+        tracked=sum(r.tracked_scans for r in pos) / scored if scored else float("nan"),
+        id_switches=sum(r.id_switches for r in pos),
+        false_per_minute_positive=per_minute(pos), false_per_minute_laser=per_minute(neg),
+        worst_laser=max((r.false_tracks_per_minute for r in neg), default=float("nan")))

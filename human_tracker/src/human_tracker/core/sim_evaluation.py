@@ -11,7 +11,13 @@ buffer absorbs the camera latency as in the node.
 At every scan (10 Hz by default) the confirmed tracks, predicted to that instant, are scored
 against ``sim.people()`` (all pedestrians of the scenario, also those no sensor can see):
 CLEAR-MOT and precision/recall at ``match_distance`` and the position RMSE of matched pairs
-(:mod:`human_tracker.core.mot_metrics`).
+(:mod:`human_tracker.core.mot_metrics`). With a finite ``truth_range`` only the people that near the
+robot are ground truth; a track on a person just beyond it is neither a hit nor a false positive
+(a *don't-care* person, as MOT benchmarks treat people outside the annotated area). The runs' RMSE
+is also given where both sensors see the person (``common_rmse``): the (frame, person) pairs in which
+the scan has a leg detection within ``match_distance`` of the person and the newest camera frame
+delivered detected them (the emulated detections carry the true id), and that every run matched, so
+the fused figure is compared with each sensor's on the same frames.
 
 The tracker's camera model (horizontal FoV, range band) is set to the simulated camera's, so the
 false-positive correction expects the camera to see exactly where the emulated one can.
@@ -29,7 +35,7 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple, Union
 import numpy as np
 import yaml
 
-from human_tracker.core.mot_metrics import MotEvaluator, MotSummary
+from human_tracker.core.mot_metrics import MotEvaluator, MotSummary, matched_distances
 from human_tracker.core.params import from_mapping
 from human_tracker.core.tracker import CameraView, Tracker
 from human_tracker.core.tracker_params import TrackerParams
@@ -156,6 +162,11 @@ class ScenarioResult:
     counts : dict of str to int
         Scans, camera frames, LiDAR and camera detections, scans the leg detector refused.
     robot_path : list of (t, x, y)
+    common_rmse : dict of str to float
+        Per run, RMSE on the (frame, person) pairs in which both sensors detected the person and
+        every run matched them (NaN when there are none, or only one run), m.
+    common_pairs : int
+        Number of those pairs.
     """
 
     name: str
@@ -167,6 +178,8 @@ class ScenarioResult:
     tracker_stats: Dict[str, dict]
     counts: Dict[str, int]
     robot_path: List[Tuple[float, float, float]] = field(default_factory=list)
+    common_rmse: Dict[str, float] = field(default_factory=dict)
+    common_pairs: int = 0
 
 
 def load_params(path: Optional[Union[str, Path]], cls):
@@ -282,8 +295,12 @@ def evaluate_scenario(scenario: Union[str, Path, Scenario], duration: Optional[f
             if batch.source in RUNS[n]:
                 trackers[n].submit(fixed, view)
 
+    camera_saw: set = set()              # true ids in the newest camera frame delivered
+    both_saw: set = set()                # (frame index, true id) both sensors detected
+    frame_index = 0
     for out in sim.run(duration, controller):
         for frame in out.camera_frames:
+            camera_saw = {d.true_id for d in frame.detections if d.true_id >= 0}
             batch = frame.to_detection_batch()
             T = optical_to_map(frame.camera_pose, cam_z, batch.frame_id)
             counts["camera_frames"] += 1
@@ -297,17 +314,55 @@ def evaluate_scenario(scenario: Union[str, Path, Scenario], duration: Optional[f
                     counts["scans_refused"] += 1
                 else:
                     counts["lidar_detections"] += len(batch.detections)
-                    feed(batch, laser_to_map(scan.laser_pose, lidar_z), None)
+                    laser = laser_to_map(scan.laser_pose, lidar_z)
+                    feed(batch, laser, None)
+                    both_saw.update((frame_index, pid) for pid in _seen_by_lidar(
+                        sim, transform_batch(batch, laser, FIXED_FRAME), camera_saw, match_distance))
             _score(sim, out.time, trackers, evaluators, tracks, truth, truth_range, match_distance)
+            frame_index += 1
             s = sim.robot.state
             robot_path.append((out.time, s.x, s.y))
         if progress is not None:
             progress(sim.dt)
+    common, pairs = common_rmse(evaluators, both_saw)
     return ScenarioResult(name=scenario.name, duration=sim.time, drive=drive,
                           summaries={n: e.summary() for n, e in evaluators.items()},
                           truth=truth, tracks=tracks,
                           tracker_stats={n: dict(t.stats) for n, t in trackers.items()},
-                          counts=counts, robot_path=robot_path)
+                          counts=counts, robot_path=robot_path, common_rmse=common,
+                          common_pairs=pairs)
+
+
+def _seen_by_lidar(sim: Simulation, lidar: DetectionBatch, candidates: set, match_distance: float
+                   ) -> List[int]:
+    """The ids among ``candidates`` with a detection of ``lidar`` (map frame) within ``match_distance``."""
+    if not candidates or not lidar.detections:
+        return []
+    people = sim.people()
+    xy = np.array([d.position[:2] for d in lidar.detections], dtype=float)
+    out = []
+    for pid, p in zip(people.ids, np.asarray(people.positions, dtype=float).reshape(-1, 2)):
+        if int(pid) in candidates and np.linalg.norm(xy - p, axis=1).min() <= match_distance:
+            out.append(int(pid))
+    return out
+
+
+def common_rmse(evaluators: Dict[str, MotEvaluator], within: Optional[set] = None
+                ) -> Tuple[Dict[str, float], int]:
+    """Per run, the RMSE (m) over the (frame index, true id) pairs that every run matched (and that
+    are in ``within``, when given), and their number.
+
+    The evaluators must have been fed the same ground-truth frames. With fewer than two runs, or no
+    such pair, every value is NaN.
+    """
+    dists = {n: matched_distances(e) for n, e in evaluators.items()}
+    keys = set.intersection(*(set(d) for d in dists.values())) if len(dists) > 1 else set()
+    if within is not None:
+        keys &= within
+    if not keys:
+        return {n: float("nan") for n in dists}, 0
+    return ({n: float(math.sqrt(np.mean([d[k] ** 2 for k in keys]))) for n, d in dists.items()},
+            len(keys))
 
 
 def _score(sim: Simulation, now: float, trackers: Dict[str, Tracker],
@@ -320,30 +375,44 @@ def _score(sim: Simulation, now: float, trackers: Dict[str, Tracker],
     positions = np.asarray(people.positions, dtype=float).reshape(-1, 2)
     near = np.linalg.norm(positions - robot, axis=1) <= truth_range
     ids = [int(i) for i, k in zip(people.ids, near) if k]
+    beyond = positions[~near]                # don't-care people: just outside the scored range
     positions = positions[near]
     for pid, p in zip(ids, positions):
         truth.setdefault(pid, []).append((now, float(p[0]), float(p[1])))
     for name, tracker in trackers.items():
         confirmed = [t for t in tracker.confirmed(now)
-                     if np.linalg.norm(np.asarray(t.position[:2]) - robot) <= truth_range + match_distance]
+                     if np.linalg.norm(np.asarray(t.position[:2]) - robot) <= truth_range + match_distance
+                     and not _on_dont_care(np.asarray(t.position[:2]), positions, beyond,
+                                           match_distance)]
         xy = np.array([t.position for t in confirmed]).reshape(-1, 2)
         evaluators[name].add_frame(ids, positions, [t.track_id for t in confirmed], xy)
         for t, p in zip(confirmed, xy):
             tracks[name].setdefault(t.track_id, []).append((now, float(p[0]), float(p[1])))
 
 
+def _on_dont_care(xy: np.ndarray, scored: np.ndarray, beyond: np.ndarray, match_distance: float
+                  ) -> bool:
+    """The track at ``xy`` is within ``match_distance`` of a person beyond the truth range and of
+    no scored person: it is on a real person who is simply not scored, not a false positive."""
+    if not len(beyond) or np.linalg.norm(beyond - xy, axis=1).min() > match_distance:
+        return False
+    return not len(scored) or np.linalg.norm(scored - xy, axis=1).min() > match_distance
+
+
 def results_table(results: Sequence[ScenarioResult]) -> str:
     """Markdown table: one row per scenario and run."""
-    lines = ["| scenario | run | RMSE (m) | MOTA | MOTP (m) | ID sw. | precision | recall | "
-             "matches / true |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| scenario | run | RMSE (m) | RMSE where both sensors see (m, pairs) | MOTA | MOTP (m) | ID sw. | "
+             "precision | recall | matches / true |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
 
     def num(v: float) -> str:
         return "–" if not math.isfinite(v) else f"{v:.3f}"
 
     for r in results:
         for run, s in r.summaries.items():
-            lines.append(f"| {r.name} | {run} | {num(s.rmse)} | {num(s.mota)} | {num(s.motp)} | "
+            common = r.common_rmse.get(run, float("nan"))
+            lines.append(f"| {r.name} | {run} | {num(s.rmse)} | {num(common)} ({r.common_pairs}) | "
+                         f"{num(s.mota)} | {num(s.motp)} | "
                          f"{s.id_switches} | {num(s.precision)} | {num(s.recall)} | "
                          f"{s.num_matches} / {s.num_objects} |")
     return "\n".join(lines)

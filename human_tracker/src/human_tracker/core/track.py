@@ -1,9 +1,11 @@
 """One tracked person: a filterpy KalmanFilter plus the track's life-cycle bookkeeping.
 
 Life cycle: a track starts *tentative* from an unassociated detection and becomes *confirmed* after
-``confirm_hits`` detections, or at once when both the LiDAR and the camera have updated it. It dies
-when not updated for ``max_age`` (``tentative_max_age`` while not confirmed) or when its position
-uncertainty grows past ``max_position_std``.
+``confirm_hits`` detections of confidence at least ``confirm_min_confidence`` (weaker ones, e.g. a
+lone leg, update it but do not count), or at once when both the LiDAR and the camera have updated
+it. It dies when not updated for ``max_age`` (``static_max_age`` while confirmed and static,
+``tentative_max_age`` while not confirmed) or when its position uncertainty grows past
+``max_position_std``.
 
 The paper's false-positive correction: furniture and reflections look like legs to the LiDAR but
 not like people to the camera. A track only the LiDAR has seen loses confidence with every camera
@@ -125,6 +127,7 @@ class Track:
         self.created = float(stamp)
         self.last_hit = float(stamp)
         self.hits = 1
+        self.strong_hits = int(confidence >= params.confirm_min_confidence)
         self.misses = 0
         self.camera_misses = 0
         self.sources = int(source)
@@ -178,9 +181,23 @@ class Track:
     # --- life cycle --------------------------------------------------------------------------
     @property
     def confirmed(self) -> bool:
-        """Not rejected, and enough hits or both sensors have seen the track."""
-        return not self.rejected and (self.hits >= self._params.confirm_hits
+        """Not rejected, and enough confident hits or both sensors have seen the track."""
+        return not self.rejected and (self.strong_hits >= self._params.confirm_hits
                                       or (self.sources & BOTH_SOURCES) == BOTH_SOURCES)
+
+    @property
+    def max_age(self) -> float:
+        """How long the track may go without a detection before it is deleted, s.
+
+        ``tentative_max_age`` while not confirmed; the longer of ``static_max_age`` and ``max_age``
+        while confirmed and static (a
+        standing person's prediction stays where they stand, so it can coast through a blind spot);
+        ``max_age`` while confirmed and moving (a walker's prediction soon leaves them).
+        """
+        p = self._params
+        if not self.confirmed:
+            return p.tentative_max_age
+        return max(p.static_max_age, p.max_age) if self.is_static else p.max_age
 
     @property
     def confidence(self) -> float:
@@ -200,6 +217,7 @@ class Track:
         the static flag (:meth:`update_motion_state`).
         """
         self.hits += 1
+        self.strong_hits += int(confidence >= self._params.confirm_min_confidence)
         self.misses = 0
         self.last_hit = float(stamp)
         self.sources |= int(source)
@@ -248,11 +266,9 @@ class Track:
 
         ``pos_std`` (m) is :func:`position_std` of the current covariance when already known.
         """
-        p = self._params
-        max_age = p.max_age if self.confirmed else p.tentative_max_age
-        if stamp - self.last_hit > max_age:
+        if stamp - self.last_hit > self.max_age:
             return DELETED_MAX_AGE
-        if (position_std(self.kf.P) if pos_std is None else pos_std) > p.max_position_std:
+        if (position_std(self.kf.P) if pos_std is None else pos_std) > self._params.max_position_std:
             return DELETED_COVARIANCE
         return None
 

@@ -37,6 +37,7 @@ import numpy as np
 
 from human_tracker.core.association import (assign, gate_threshold, mahalanobis_squared,
                                             mahalanobis_squared_inv)
+from human_tracker.core.camera_occlusion import occluded
 from human_tracker.core.motion_model import (DIM_Z, inverse_2x2, predict_in_place, predict_many,
                                              process_noise, transition_matrix, update_many)
 from human_tracker.core.track import REJECTED_CAMERA_FALSE_POSITIVE, Track, TrackState, position_std
@@ -176,6 +177,8 @@ class Tracker:
         self._gate = gate_threshold(params.gate_probability)
         self._R = {SOURCE_LIDAR: np.eye(DIM_Z) * params.r_lidar_std ** 2,
                    SOURCE_CAMERA: np.eye(DIM_Z) * params.r_camera_std ** 2}
+        self._R_extra = {SOURCE_LIDAR: np.eye(DIM_Z) * params.lidar_extra_std ** 2,
+                         SOURCE_CAMERA: np.eye(DIM_Z) * params.camera_extra_std ** 2}
         self._next_id = 1
         self._queue: list = []                       # heap of (stamp, seq, batch, view)
         self._seq = itertools.count()
@@ -291,7 +294,7 @@ class Tracker:
         X, P = predict_many(self._X[rows], self._P[rows], transition_matrix(dt),
                             process_noise(dt, self.params.sigma_a))
         return self._limit_speed([t.snapshot(stamp, X[i], P[i]) for i, t in enumerate(tracks)
-                                  if stamp - t.last_hit <= self.params.max_age
+                                  if stamp - t.last_hit <= t.max_age
                                   and position_std(P[i]) <= self.params.max_position_std])
 
     def _limit_speed(self, states: List[TrackState]) -> List[TrackState]:
@@ -352,7 +355,7 @@ class Tracker:
         R[:] = self._R[batch.source]
         for k, d in enumerate(dets):
             if _is_covariance(d.covariance):
-                R[k] = d.covariance
+                R[k] = d.covariance + self._R_extra[batch.source]
             else:
                 self.stats["invalid_detection_covariance"] += 1
         return xy, R, conf
@@ -473,7 +476,11 @@ class Tracker:
         if view is None:
             return []
         rejected = []
-        inside = view.contains(X[unmatched, :DIM_Z]).tolist()
+        inside = view.contains(X[unmatched, :DIM_Z])
+        if inside.any() and self.params.camera_occlusion_radius > 0.0:
+            inside &= ~occluded(view.origin, X[unmatched, :DIM_Z], X[:len(self.tracks), :DIM_Z],
+                                self.params.camera_occlusion_radius)
+        inside = inside.tolist()
         for i in (i for i, seen in zip(unmatched, inside) if seen):
             if self.tracks[i].record_camera_miss():
                 rejected.append(self.tracks[i].track_id)

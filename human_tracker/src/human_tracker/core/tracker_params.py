@@ -27,15 +27,27 @@ class TrackerParams:
     use_detection_covariance : bool
         Use each detection's own covariance instead of ``R_lidar`` / ``R_camera`` (falls back to
         them when the detection's covariance is not finite and positive definite).
+    lidar_extra_std : float
+        With ``use_detection_covariance``: standard deviation added in quadrature (``+ s^2 I``) to
+        every LiDAR detection's own covariance, for what it leaves out (where the body centre is
+        relative to the legs), m.
+    camera_extra_std : float
+        The same for camera detections (hip keypoint vs body centre, stamp error), m.
     initial_velocity_std : float
         Velocity standard deviation of a new track, m/s.
     gate_probability : float
         Probability mass of the chi-square (2 dof) Mahalanobis gate, 0..1 exclusive.
     confirm_hits : int
-        Detections needed to confirm a tentative track (a LiDAR and a camera detection agreeing
-        confirm at once).
+        Detections of confidence >= ``confirm_min_confidence`` needed to confirm a tentative track
+        (a LiDAR and a camera detection agreeing confirm at once).
+    confirm_min_confidence : float
+        Detections below this confidence (a lone leg: half its leg probability) update a track but
+        do not count towards ``confirm_hits``, 0..1.
     max_age : float
-        A confirmed track not updated for this long is deleted, s.
+        A confirmed moving track not updated for this long is deleted, s.
+    static_max_age : float
+        A confirmed static track (``is_static``) is deleted when not updated for the longer of
+        this and ``max_age``, s.
     tentative_max_age : float
         A tentative track not updated for this long is deleted, s.
     max_position_std : float
@@ -47,6 +59,9 @@ class TrackerParams:
         consecutive camera frames that should have seen it (inside FoV and range) but did not
         (the paper's false-positive correction); its confidence falls linearly meanwhile. A
         rejected track is never reported and dies once the LiDAR stops seeing it. 0 disables.
+    camera_occlusion_radius : float
+        A track whose line of sight from the camera passes within this distance of a nearer track
+        is hidden behind that person: no camera miss is counted for it, m (0: never).
     camera_hfov_deg : float
         Horizontal field of view of the camera, degrees.
     camera_fov_margin_deg : float
@@ -84,18 +99,23 @@ class TrackerParams:
         KalmanFilter) or ``"filterpy"`` (``KalmanFilter.predict``/``update`` per track).
     """
 
-    sigma_a: float = 1.0
+    sigma_a: float = 0.3
     r_lidar_std: float = 0.12
     r_camera_std: float = 0.2
-    use_detection_covariance: bool = False
+    use_detection_covariance: bool = True
+    lidar_extra_std: float = 0.15
+    camera_extra_std: float = 0.03
     initial_velocity_std: float = 1.0
     gate_probability: float = 0.99
-    confirm_hits: int = 3
+    confirm_hits: int = 5
+    confirm_min_confidence: float = 0.45
     max_age: float = 1.0
+    static_max_age: float = 2.0
     tentative_max_age: float = 0.5
-    max_position_std: float = 1.0
+    max_position_std: float = 1.5
     confidence_smoothing: float = 0.3
     camera_miss_limit: int = 5
+    camera_occlusion_radius: float = 0.25
     camera_hfov_deg: float = 69.0
     camera_fov_margin_deg: float = 4.0
     camera_min_range: float = 0.5
@@ -113,19 +133,23 @@ class TrackerParams:
     def validate(self) -> None:
         """Raise :class:`ParameterError` naming the first key that is out of range."""
         for name in ("sigma_a", "r_lidar_std", "r_camera_std", "initial_velocity_std", "max_age",
-                     "tentative_max_age", "max_position_std", "camera_hfov_deg", "camera_max_range",
+                     "tentative_max_age", "static_max_age", "max_position_std", "camera_hfov_deg", "camera_max_range",
                      "static_speed_exit", "clock_jump_back", "max_future_jump", "max_detection_range",
                      "max_speed"):
             value = getattr(self, name)
             require(isinstance(value, (int, float)) and value > 0 and value < float("inf"),
                     name, f"must be a finite number > 0, got {value!r}")
         for name in ("camera_fov_margin_deg", "camera_min_range", "static_speed_enter",
-                     "reorder_window"):
+                     "reorder_window", "lidar_extra_std", "camera_extra_std",
+                     "camera_occlusion_radius"):
             value = getattr(self, name)
             require(isinstance(value, (int, float)) and 0 <= value < float("inf"),
                     name, f"must be a finite number >= 0, got {value!r}")
         require(0.0 < self.gate_probability < 1.0, "gate_probability",
                 f"must be in (0, 1), got {self.gate_probability!r}")
+        require(isinstance(self.confirm_min_confidence, (int, float))
+                and 0.0 <= self.confirm_min_confidence <= 1.0, "confirm_min_confidence",
+                f"must be in [0, 1], got {self.confirm_min_confidence!r}")
         require(0.0 < self.confidence_smoothing <= 1.0, "confidence_smoothing",
                 f"must be in (0, 1], got {self.confidence_smoothing!r}")
         for name in ("confirm_hits", "camera_miss_limit", "clock_jump_confirm"):
