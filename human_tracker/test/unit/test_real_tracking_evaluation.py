@@ -60,3 +60,29 @@ def test_two_tracks_on_the_person_count_no_switch_while_the_first_stays_matched(
                lambda scan: [person(c) for c in (lambda c: (c + [0, 0.12], c - [0, 0.12]))(next(it))],
                TrackerParams(), radius=0.35, max_leg_span=0.8)
     assert r.confirmed_tracks == 2 and r.id_switches == 0 and r.false_tracks == 0
+
+
+def test_pooled_scores_and_selection_cost():
+    from human_tracker.core.real_tracking_evaluation import TrackingScores, pooled
+
+    rows = [TrackingScores("pos_a", 60.0, 100, 90, 1, 3, 2),
+            TrackingScores("pos_b", 60.0, 100, 100, 0, 1, 0),
+            TrackingScores("laser_1", 30.0, 0, 0, 0, 1, 1),
+            TrackingScores("laser_2", 90.0, 0, 0, 0, 2, 2)]
+    p = pooled(rows)
+    assert p.tracked == pytest.approx(0.95) and p.id_switches == 1
+    assert p.false_per_minute_positive == pytest.approx(1.0)          # 2 false tracks in 2 min
+    assert p.false_per_minute_laser == pytest.approx(1.5)             # 3 in 2 min of lasers
+    assert p.worst_laser == pytest.approx(2.0)
+    assert p.cost() == pytest.approx(1.0 + 1.5)                       # each goal's shortfall
+    assert np.isnan(pooled(rows[:2]).false_per_minute_laser)          # no empty-room laser
+
+
+def test_weak_detections_alone_never_confirm_a_track():
+    stamps, centre, labels = walk()
+    weak = Detection(np.array([3.0, 3.0, 0.0]), np.eye(2) * 0.01, 0.4, SOURCE_LIDAR)   # a lone leg
+    it = iter(centre)
+    params = TrackerParams(confirm_hits=3, confirm_min_confidence=0.45)
+    r = replay("walk", [None] * len(stamps), stamps, labels, lambda scan: [person(next(it)), weak],
+               params, radius=0.35, max_leg_span=0.8)
+    assert (r.false_tracks, r.confirmed_tracks) == (0, 1)

@@ -34,7 +34,11 @@ def write(tmp_path, text, name="scenario.yaml"):
 
 
 def test_camera_only_tracks_the_standing_person_within_8_cm_rmse(tmp_path):
-    result = se.evaluate_scenario(write(tmp_path, STANDING_PERSON), duration=4.0, drive="stand")
+    # Three camera hits confirm (the shipped five confident hits were chosen for LiDAR-only real
+    # recordings, issue 10); this test is about the camera pipeline's accuracy over 4 s.
+    params = TrackerParams(confirm_hits=3, confirm_min_confidence=0.0)
+    result = se.evaluate_scenario(write(tmp_path, STANDING_PERSON), duration=4.0, drive="stand",
+                                  params=params)
     s = result.summaries["camera_only"]
     assert list(result.summaries) == ["camera_only"]          # no leg detector given
     assert s.num_objects == 40                                 # 10 Hz truth frames over 4 s
@@ -125,3 +129,29 @@ def test_three_runs_with_the_committed_leg_detector(tmp_path):
     assert fused.recall > 0.8 and fused.rmse < 0.15
     table = se.results_table([result])
     assert table.count("| standing_person_ahead |") == 3
+
+
+def test_track_on_a_person_just_beyond_the_truth_range_is_not_a_false_positive():
+    scored, beyond = np.array([[1.0, 0.0]]), np.array([[4.1, 0.0]])
+    assert se._on_dont_care(np.array([4.05, 0.0]), scored, beyond, 0.3)
+    assert not se._on_dont_care(np.array([2.0, 0.0]), scored, beyond, 0.3)      # on nobody
+    assert not se._on_dont_care(np.array([1.1, 0.0]), scored, beyond, 0.3)      # on a scored one
+    assert not se._on_dont_care(np.array([4.05, 0.0]), scored, np.zeros((0, 2)), 0.3)
+
+
+def test_common_rmse_uses_only_pairs_every_run_matched_where_both_sensors_saw():
+    from human_tracker.core.mot_metrics import MotEvaluator
+
+    a, b = MotEvaluator(0.3), MotEvaluator(0.3)
+    truth = np.array([[0.0, 0.0], [5.0, 0.0]])
+    a.add_frame([1, 2], truth, [10, 11], np.array([[0.1, 0.0], [5.2, 0.0]]))
+    b.add_frame([1, 2], truth, [20], np.array([[0.0, 0.2]]))                    # misses person 2
+    a.add_frame([1, 2], truth, [10, 11], np.array([[0.05, 0.0], [5.0, 0.0]]))
+    b.add_frame([1, 2], truth, [20, 21], np.array([[0.0, 0.1], [5.0, 0.1]]))
+    rmse, pairs = se.common_rmse({"a": a, "b": b})
+    assert pairs == 3
+    assert rmse["a"] == pytest.approx(np.sqrt((0.1 ** 2 + 0.05 ** 2 + 0.0) / 3))
+    rmse, pairs = se.common_rmse({"a": a, "b": b}, within={(1, 1)})
+    assert pairs == 1 and rmse["b"] == pytest.approx(0.1)
+    rmse, pairs = se.common_rmse({"a": a})
+    assert pairs == 0 and np.isnan(rmse["a"])

@@ -416,3 +416,47 @@ def results_table(results: Sequence[ScenarioResult]) -> str:
                          f"{s.id_switches} | {num(s.precision)} | {num(s.recall)} | "
                          f"{s.num_matches} / {s.num_objects} |")
     return "\n".join(lines)
+
+
+#: Issue 10's fused-MOTA goals per scenario (others: none); fused must also beat each single sensor
+#: by :data:`MOTA_MARGIN` and not be less accurate where both sensors see the person.
+MOTA_GOALS = {"crossing_person": 0.8, "corridor_standing_person": 0.8, "standing_group": 0.8,
+              "crowd_hall": 0.6}
+MOTA_MARGIN = 0.05
+
+
+def _spread(values: Sequence[float]) -> str:
+    v = np.array([x for x in values if math.isfinite(x)], dtype=float)
+    if not v.size:
+        return "–"
+    return f"{v.mean():.3f} ± {v.std():.3f} ({v.min():.3f}–{v.max():.3f})"
+
+
+def seeds_table(results: Dict[str, List[ScenarioResult]]) -> str:
+    """Markdown table over seeds: per scenario and run, MOTA and the RMSE where both sensors see the
+    person as mean ± standard deviation (min–max) over the N seeds, and whether the fused run meets
+    the goals (:data:`MOTA_GOALS`, the margin over each single sensor, and fused RMSE <= the better
+    sensor's), judged on the means."""
+    lines = ["| scenario | run | seeds N | MOTA mean ± std (min–max) | "
+             "RMSE where both sensors see (m) | fused goals met? |", "|---|---|---|---|---|---|"]
+    for name, rs in results.items():
+        runs = list(rs[0].summaries)
+        mota = {n: [r.summaries[n].mota for r in rs] for n in runs}
+        both = {n: [r.common_rmse.get(n, float("nan")) for r in rs] for n in runs}
+        verdict = "–"
+        if "fused" in runs and len(runs) > 1:
+            mean = {n: float(np.nanmean(mota[n])) for n in runs}
+            rmse = {n: float(np.nanmean(both[n])) if np.isfinite(both[n]).any() else float("nan")
+                    for n in runs}
+            singles = [n for n in runs if n != "fused"]
+            checks = [f"margin {mean['fused'] - max(mean[n] for n in singles):+.3f} "
+                      f"({'yes' if mean['fused'] >= max(mean[n] for n in singles) + MOTA_MARGIN else 'no'})"]
+            if name in MOTA_GOALS:
+                checks.append(f">= {MOTA_GOALS[name]}: {'yes' if mean['fused'] >= MOTA_GOALS[name] else 'no'}")
+            if all(math.isfinite(rmse[n]) for n in runs):
+                checks.append(f"RMSE: {'yes' if rmse['fused'] <= min(rmse[n] for n in singles) else 'no'}")
+            verdict = "; ".join(checks)
+        for n in runs:
+            lines.append(f"| {name} | {n} | {len(rs)} | {_spread(mota[n])} | {_spread(both[n])} | "
+                         f"{verdict if n == 'fused' else ''} |")
+    return "\n".join(lines)

@@ -351,13 +351,13 @@ class Tracker:
                 xy, conf = xy[valid], conf[valid]
         if not self.params.use_detection_covariance:
             return xy, None, conf
-        R = np.empty((len(dets), DIM_Z, DIM_Z))
-        R[:] = self._R[batch.source]
-        for k, d in enumerate(dets):
-            if _is_covariance(d.covariance):
-                R[k] = d.covariance + self._R_extra[batch.source]
-            else:
-                self.stats["invalid_detection_covariance"] += 1
+        C = np.array([d.covariance for d in dets], dtype=float).reshape(-1, DIM_Z, DIM_Z)
+        ok = _are_covariances(C)
+        if ok.all():
+            return xy, C + self._R_extra[batch.source], conf
+        self.stats["invalid_detection_covariance"] += int((~ok).sum())
+        R = np.where(ok[:, None, None], np.where(ok[:, None, None], C, 0.0) + self._R_extra[batch.source],
+                     self._R[batch.source])
         return xy, R, conf
 
     def _apply(self, batch: DetectionBatch, view: Optional[CameraView], status: str) -> UpdateResult:
@@ -520,10 +520,12 @@ class Tracker:
             t.kf.x, t.kf.P = self._X[i][:, None], self._P[i]
 
 
-def _is_covariance(C: np.ndarray) -> bool:
-    """Finite, symmetric, positive definite 2x2."""
-    return bool(np.all(np.isfinite(C)) and abs(C[0, 1] - C[1, 0]) <= 1e-9 * (1.0 + abs(C[0, 1]))
-                and C[0, 0] > 0.0 and C[0, 0] * C[1, 1] - C[0, 1] * C[1, 0] > 0.0)
+def _are_covariances(C: np.ndarray) -> np.ndarray:
+    """Which of the 2x2 matrices ``C`` (M, 2, 2) are finite, symmetric and positive definite."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        a, b, c, d = C[:, 0, 0], C[:, 0, 1], C[:, 1, 0], C[:, 1, 1]
+        return (np.isfinite(C).all(axis=(1, 2)) & (np.abs(b - c) <= 1e-9 * (1.0 + np.abs(b)))
+                & (a > 0.0) & (a * d - b * c > 0.0))
 
 
 def drop_implausible(batch: DetectionBatch, max_range: float) -> Tuple[DetectionBatch, int]:
