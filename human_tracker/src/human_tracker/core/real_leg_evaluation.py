@@ -44,7 +44,7 @@ class PreparedScan:
     clusters : ScanClusters
     features : np.ndarray, shape (K, len(FEATURE_NAMES))
     labels : np.ndarray, shape (K,)
-        1 leg, 0 not a leg, :data:`~human_tracker.core.training_data.UNLABELLED` unknown.
+        1 leg, 0 not a leg, :data:`~human_tracker.core.leg_dataset.UNLABELLED` unknown.
     held_out : bool
         In the final ``test_fraction`` block of its recording.
     """

@@ -40,6 +40,7 @@ import numpy as np
 
 from human_tracker.core.association import (assign, gate_threshold, mahalanobis_squared,
                                             mahalanobis_squared_inv)
+from human_tracker.core.camera_occlusion import occluded
 from human_tracker.core.camera_view import CameraView
 from human_tracker.core.kalman_bank import kalman_bank
 from human_tracker.core.motion_model import (DIM_Z, inverse_2x2, predict_many, process_noise,
@@ -131,6 +132,8 @@ class Tracker:
         self._gate = gate_threshold(params.gate_probability)
         self._R = {SOURCE_LIDAR: np.eye(DIM_Z) * params.r_lidar_std ** 2,
                    SOURCE_CAMERA: np.eye(DIM_Z) * params.r_camera_std ** 2}
+        self._R_extra = {SOURCE_LIDAR: np.eye(DIM_Z) * params.lidar_extra_std ** 2,
+                         SOURCE_CAMERA: np.eye(DIM_Z) * params.camera_extra_std ** 2}
         self._next_id = 1
         self._bank = kalman_bank(params.kalman_backend)
         self._buffer = ReorderBuffer()               # (batch, view) by stamp
@@ -242,7 +245,7 @@ class Tracker:
         X, P = predict_many(self._X[rows], self._P[rows], transition_matrix(dt),
                             process_noise(dt, self.params.sigma_a))
         return self._limit_speed([t.snapshot(stamp, X[i], P[i]) for i, t in enumerate(tracks)
-                                  if stamp - t.last_hit <= self.params.max_age
+                                  if stamp - t.last_hit <= t.max_age
                                   and position_std(P[i]) <= self.params.max_position_std])
 
     def _limit_speed(self, states: List[TrackState]) -> List[TrackState]:
@@ -299,13 +302,13 @@ class Tracker:
                 xy, conf = xy[valid], conf[valid]
         if not self.params.use_detection_covariance:
             return xy, None, conf
-        R = np.empty((len(dets), DIM_Z, DIM_Z))
-        R[:] = self._R[batch.source]
-        for k, d in enumerate(dets):
-            if _is_covariance(d.covariance):
-                R[k] = d.covariance
-            else:
-                self.stats["invalid_detection_covariance"] += 1
+        C = np.array([d.covariance for d in dets], dtype=float).reshape(-1, DIM_Z, DIM_Z)
+        ok = _are_covariances(C)
+        if ok.all():
+            return xy, C + self._R_extra[batch.source], conf
+        self.stats["invalid_detection_covariance"] += int((~ok).sum())
+        R = np.where(ok[:, None, None], np.where(ok[:, None, None], C, 0.0) + self._R_extra[batch.source],
+                     self._R[batch.source])
         return xy, R, conf
 
     def _apply(self, batch: DetectionBatch, view: Optional[CameraView], status: str) -> UpdateResult:
@@ -410,7 +413,11 @@ class Tracker:
         if view is None:
             return []
         rejected = []
-        inside = view.contains(X[unmatched, :DIM_Z]).tolist()
+        inside = view.contains(X[unmatched, :DIM_Z])
+        if inside.any() and self.params.camera_occlusion_radius > 0.0:
+            inside &= ~occluded(view.origin, X[unmatched, :DIM_Z], X[:len(self.tracks), :DIM_Z],
+                                self.params.camera_occlusion_radius)
+        inside = inside.tolist()
         for i in (i for i, seen in zip(unmatched, inside) if seen):
             if self.tracks[i].record_camera_miss():
                 rejected.append(self.tracks[i].track_id)
@@ -450,10 +457,12 @@ class Tracker:
             t.kf.x, t.kf.P = self._X[i][:, None], self._P[i]
 
 
-def _is_covariance(C: np.ndarray) -> bool:
-    """Finite, symmetric, positive definite 2x2."""
-    return bool(np.all(np.isfinite(C)) and abs(C[0, 1] - C[1, 0]) <= 1e-9 * (1.0 + abs(C[0, 1]))
-                and C[0, 0] > 0.0 and C[0, 0] * C[1, 1] - C[0, 1] * C[1, 0] > 0.0)
+def _are_covariances(C: np.ndarray) -> np.ndarray:
+    """Which of the 2x2 matrices ``C`` (M, 2, 2) are finite, symmetric and positive definite."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        a, b, c, d = C[:, 0, 0], C[:, 0, 1], C[:, 1, 0], C[:, 1, 1]
+        return (np.isfinite(C).all(axis=(1, 2)) & (np.abs(b - c) <= 1e-9 * (1.0 + np.abs(b)))
+                & (a > 0.0) & (a * d - b * c > 0.0))
 
 
 def drop_implausible(batch: DetectionBatch, max_range: float) -> Tuple[DetectionBatch, int]:
