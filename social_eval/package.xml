@@ -29,5 +29,7 @@
   <exec_depend>actionlib_msgs</exec_depend>
   <exec_depend>rosgraph</exec_depend>
   <exec_depend>rosnode</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
   <test_depend>rostest</test_depend>
 </package>
