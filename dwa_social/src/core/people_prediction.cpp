@@ -1,6 +1,7 @@
 #include "dwa_social/core/people_prediction.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -32,6 +33,8 @@ void PredictionParams::validate() const
   requireParam(horizon > 0.0 && horizon <= 60.0, "prediction_horizon", horizon, "in (0, 60] (s)");
   requireParam(margin >= 0.0, "predicted_social_margin", margin, ">= 0 (m)");
   requireParam(norm_floor >= 0.0, "predicted_social_norm_floor", norm_floor, ">= 0 (cost*s)");
+  requireParam(max_person_speed > 0.0 && std::isfinite(max_person_speed), "max_person_speed", max_person_speed,
+               "> 0 (m/s)");
   try
   {
     personal_space.validate();

@@ -129,6 +129,11 @@ PeopleInput Planner::setPeople(const std::vector<PredictedPerson>& people)
       ++in.skipped_non_finite;
       continue;
     }
+    if (std::hypot(p.state.vx, p.state.vy) > params_.prediction.max_person_speed)
+    {
+      ++in.skipped_too_fast;
+      continue;
+    }
     people_.push_back(PredictedPerson{ p.state, std::max(0.0, p.age) });
   }
   in.accepted = people_.size();

@@ -61,8 +61,10 @@ Navigator::Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
   supervisor_ = std::make_unique<core::NavigationSupervisor>(supervisor);
   const double period = 1.0 / params_.controller_frequency;
   core::PlannerParams planner_params = ros_glue::loadPlannerParams(ros::NodeHandle(pnh_, "DWASocialPlannerROS"), period);
-  planner_params.prediction.personal_space =
-      ros_glue::costmapPersonalSpace(ros::NodeHandle(pnh_, "local_costmap"), "social_layer::SocialLayer", "navigator");
+  const social_layer::core::SocialLayerParams layer =
+      ros_glue::costmapSocialLayerParams(ros::NodeHandle(pnh_, "local_costmap"), "social_layer::SocialLayer", "navigator");
+  planner_params.prediction.personal_space = layer.personal_space;
+  planner_params.prediction.max_person_speed = layer.max_person_speed;
   planner_ = std::make_unique<core::Planner>(planner_params);
   global_planner_ =
       std::make_unique<core::GlobalPlanner>(ros_glue::loadGlobalPlannerParams(ros::NodeHandle(pnh_, "global_planner")));
@@ -375,6 +377,9 @@ core::PlanResult Navigator::controlOnce(bool first_cycle)
   if (people_in.skipped_non_finite > 0)
     ROS_WARN_THROTTLE(2.0, "navigator: %zu people with non-finite position or velocity not predicted",
                       people_in.skipped_non_finite);
+  if (people_in.skipped_too_fast > 0)
+    ROS_WARN_THROTTLE(2.0, "navigator: %zu people faster than max_person_speed (%.1f m/s, the social layer's) not predicted",
+                      people_in.skipped_too_fast, planner_->params().prediction.max_person_speed);
   if (first_cycle)
     planner_->setGoal(goal_local);
   else

@@ -275,6 +275,12 @@ dwa_social::DWASocialConfig toConfig(const core::PlannerParams& p)
 social_layer::core::PersonalSpaceParams costmapPersonalSpace(const ros::NodeHandle& costmap_nh,
                                                              const std::string& plugin_type, const std::string& host)
 {
+  return costmapSocialLayerParams(costmap_nh, plugin_type, host).personal_space;
+}
+
+social_layer::core::SocialLayerParams costmapSocialLayerParams(const ros::NodeHandle& costmap_nh,
+                                                               const std::string& plugin_type, const std::string& host)
+{
   XmlRpc::XmlRpcValue plugins;
   if (costmap_nh.getParam("plugins", plugins) && plugins.getType() == XmlRpc::XmlRpcValue::TypeArray)
     for (int i = 0; i < plugins.size(); ++i)
@@ -287,12 +293,12 @@ social_layer::core::PersonalSpaceParams costmapPersonalSpace(const ros::NodeHand
         const ros::NodeHandle layer_nh(costmap_nh, static_cast<std::string>(pl["name"]));
         ROS_INFO("%s: people prediction uses the personal-space parameters of '%s'", host.c_str(),
                  layer_nh.getNamespace().c_str());
-        return social_layer::loadSocialLayerParams(layer_nh).personal_space;
+        return social_layer::loadSocialLayerParams(layer_nh);
       }
     }
   ROS_WARN("%s: the costmap '%s' has no %s; the people prediction uses the default personal-space parameters",
            host.c_str(), costmap_nh.getNamespace().c_str(), plugin_type.c_str());
-  return social_layer::core::PersonalSpaceParams{};
+  return social_layer::core::SocialLayerParams{};
 }
 
 core::PlannerParams applyReconfigure(core::PlannerParams p, const dwa_social::DWASocialConfig& c)

@@ -193,6 +193,25 @@ TEST(PredictedSocial, PlannerSkipsNonFinitePeopleAndClampsNegativeAges)
   EXPECT_TRUE(planner.setPeople({}).accepted == 0 && planner.people().empty());
 }
 
+// A person the tracker reports at 1e6 m/s (issue 12's plausibility probe) would sweep a predicted personal
+// space across the whole window; beyond max_person_speed (the social layer's, 5 m/s by default) the
+// planner does not predict them, as the layer does not draw them.
+TEST(PredictedSocial, PlannerSkipsImplausiblyFastPeople)
+{
+  core::PlannerParams params;
+  params.prediction.max_person_speed = 3.0;
+  core::Planner planner(params);
+  const core::PeopleInput in = planner.setPeople({ PredictedPerson{ sl::PersonState{ 1, 2, 1e6, 0 }, 0.0 },
+                                                   PredictedPerson{ sl::PersonState{ 1, 2, 2.9, 0.5 }, 0.0 },
+                                                   PredictedPerson{ sl::PersonState{ 1, 2, 2.5, 2.5 }, 0.0 } });
+  EXPECT_EQ(in.accepted, 1u);
+  EXPECT_EQ(in.skipped_too_fast, 2u);  // 1e6 m/s and hypot(2.5, 2.5) = 3.54 m/s
+  ASSERT_EQ(planner.people().size(), 1u);
+  EXPECT_DOUBLE_EQ(planner.people()[0].state.vx, 2.9);
+  params.prediction.max_person_speed = 0.0;
+  EXPECT_THROW(params.prediction.validate(), std::invalid_argument);
+}
+
 TEST(PredictedSocial, ExtrapolationIsConstantVelocity)
 {
   const sl::PersonState p = core::extrapolate(sl::PersonState{ 1.0, -2.0, 0.5, 1.2 }, 2.0);

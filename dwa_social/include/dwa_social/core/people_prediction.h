@@ -53,6 +53,7 @@ struct PeopleInput
 {
   std::size_t accepted = 0;
   std::size_t skipped_non_finite = 0;  // NaN/inf position, velocity or age: skipped
+  std::size_t skipped_too_fast = 0;  // speed above PredictionParams::max_person_speed: skipped
 };
 
 //! Parameters of the predictive social critic.
@@ -68,6 +69,9 @@ struct PredictionParams
   double norm_floor = 150.0;
   //! The personal-space model, the same values as the social layer (loaded from its namespace).
   social_layer::core::PersonalSpaceParams personal_space;
+  //! m/s, people faster than this are implausible and not predicted (the navigator uses the social layer's
+  //! max_person_speed, which does not draw them either). > 0.
+  double max_person_speed = 5.0;
 
   //! @throws std::invalid_argument naming the parameter.
   void validate() const;

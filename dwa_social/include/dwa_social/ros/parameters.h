@@ -12,6 +12,7 @@
 #include "dwa_social/core/global_planner.h"
 #include "dwa_social/core/planner_params.h"
 #include "social_layer/core/personal_space_params.h"
+#include "social_layer/core/social_layer.h"
 
 namespace dwa_social
 {
@@ -41,6 +42,10 @@ dwa_social::DWASocialConfig toConfig(const core::PlannerParams& p);
 social_layer::core::PersonalSpaceParams costmapPersonalSpace(const ros::NodeHandle& costmap_nh,
                                                              const std::string& plugin_type,
                                                              const std::string& host);
+//! All of that layer's parameters (personal space and the plausibility limits), defaults without one.
+social_layer::core::SocialLayerParams costmapSocialLayerParams(const ros::NodeHandle& costmap_nh,
+                                                               const std::string& plugin_type,
+                                                               const std::string& host);
 
 //! The live-tunable subset of `p` replaced by a dynamic_reconfigure config (shared by the navigator and
 //! the nav_core adapter; the caller validates through Planner::setParams).
