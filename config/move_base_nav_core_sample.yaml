@@ -51,6 +51,7 @@ local_costmap:
   resolution: 0.05
   update_frequency: 5.0
   robot_radius: 0.2
+  footprint_padding: 0.05  # one cell: see config/navigator.yaml
   plugins:
     - {name: obstacle_layer, type: "costmap_2d::ObstacleLayer"}
     - {name: social_layer, type: "social_layer::Costmap2DSocialLayer"}
@@ -62,6 +63,7 @@ global_costmap:
   robot_base_frame: base_link
   update_frequency: 2.0
   robot_radius: 0.2
+  footprint_padding: 0.05  # one cell: see config/navigator.yaml
   plugins:
     - {name: static_layer, type: "costmap_2d::StaticLayer"}
     - {name: social_layer, type: "social_layer::Costmap2DSocialLayer"}

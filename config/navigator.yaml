@@ -229,6 +229,12 @@ global_costmap:
   track_unknown_space: true
   # Robot footprint: circle of robot_radius (m) unless `footprint: [[x, y], ...]` is given.
   robot_radius: 0.2
+  # Grows the footprint (circle or polygon, as costmap_2d does) for the collision test and the inscribed
+  # radius of the inflation. One cell: a wall's face lies anywhere in its lethal cell and the robot's
+  # centre anywhere in its own, so the centre-cell test of a round robot is exact only to ~a cell; without
+  # it the body overlapped a door jamb by 3-4 cm (gtest PaddingTheRoundFootprintByACell...). m, >= 0,
+  # default 0.01.
+  footprint_padding: 0.05
   # Layers in update order; the social layer is here so the route keeps away from people.
   plugins:
     - {name: static_layer, type: "social_layer::StaticLayer"}
@@ -266,6 +272,7 @@ local_costmap:
   # Cells never seen are free (the static layer still marks walls). default false.
   track_unknown_space: false
   robot_radius: 0.2
+  footprint_padding: 0.05
   plugins:
     - {name: static_layer, type: "social_layer::StaticLayer"}
     - {name: obstacle_layer, type: "social_layer::ObstacleLayer"}

@@ -3,7 +3,11 @@
 // swept social cost by duration, obstacle clearance from the distance transform.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
 #include <vector>
 
 #include "dwa_social/core/costmap_view.h"
@@ -11,6 +15,10 @@
 #include "dwa_social/core/rollout.h"
 #include "social_layer/core/cost_values.h"
 #include "social_layer/core/costmap.h"
+#include "social_layer/core/footprint.h"
+#include "social_layer/core/inflation_layer.h"
+#include "social_layer/core/layered_costmap.h"
+#include "social_layer/core/static_layer.h"
 
 using namespace dwa_social::core;
 namespace costs = social_layer::costs;
@@ -364,4 +372,64 @@ TEST(CostmapViewConvention, RoundRobotNearAWallIsChargedTheCentreCostNotTheHaloU
   m2.setCost(26, 41, 230);
   with.update(m2.view());
   EXPECT_EQ(with.poseCost(near_wall).social, 230);
+}
+
+namespace
+{
+// Smallest true distance (m) from the robot centre to a door jamb whose faces lie inside cells (as a
+// real wall does), over every pose within 0.6 m of its corner that the view does not reject. The jamb
+// is rasterised as a scan marks it: every cell the solid touches is lethal. The costmap's footprint and
+// the inflation's inscribed radius are the padded ones, as costmap_2d hands them to its layers.
+double closestAcceptedApproachToAJamb(double robot_radius, double padding)
+{
+  namespace sl = social_layer::core;
+  const double x0 = 2.013, y0 = 2.037;  // the jamb: x >= x0, y <= y0 (corner at (x0, y0))
+  sl::OccupancyMap map;
+  map.width = map.height = 80;
+  map.resolution = 0.05;
+  map.data.assign(80 * 80, 0);
+  for (unsigned j = 0; j < 80; ++j)
+    for (unsigned i = 0; i < 80; ++i)
+      if ((i + 1) * 0.05 > x0 && j * 0.05 < y0)
+        map.data[j * 80 + i] = 100;
+  const sl::Footprint footprint = sl::makeRobotFootprint("", robot_radius, padding);
+  sl::LayeredCostmap costmap(false, false);
+  costmap.resizeMap(80, 80, 0.05, 0.0, 0.0);
+  auto static_layer = std::make_shared<sl::StaticLayer>(sl::StaticLayerParams{});
+  static_layer->setMap(map);
+  costmap.addLayer(static_layer);
+  sl::InflationLayerParams inflation;
+  inflation.inflation_radius = 0.55;
+  inflation.cost_scaling_factor = 10.0;
+  costmap.addLayer(std::make_shared<sl::InflationLayer>(inflation));
+  costmap.setFootprint(footprint);
+  costmap.updateMap(1.0, 1.0, 0.0);
+  CostmapView view;
+  view.setFootprint(footprint);
+  view.update(costmap.costmap().view());
+  double closest = std::numeric_limits<double>::infinity();
+  for (double y = y0 - 0.6; y <= y0 + 0.6; y += 0.0041)
+    for (double x = x0 - 0.6; x <= x0 + 0.6; x += 0.0041)
+    {
+      const double d = std::hypot(std::max(x0 - x, 0.0), std::max(y - y0, 0.0));
+      if (!view.isColliding(Pose2{ x, y, 0.0 }))
+        closest = std::min(closest, d);
+    }
+  return closest;
+}
+}  // namespace
+
+// Held-out suite, doorway_9001009: the round robot crept into the end of a door jamb, its body ~3 cm over
+// the corner. The centre-cell test is exact only to the grid: the robot's centre and the wall's face can
+// each lie anywhere in their 0.05 m cells. footprint_padding (applied to the radius footprint too, as
+// costmap_2d does) of one cell keeps the true body off the jamb; without it the accepted poses overlap.
+TEST(CostmapViewConvention, PaddingTheRoundFootprintByACellKeepsTheTrueBodyOffAWallInsideACell)
+{
+  const double unpadded = closestAcceptedApproachToAJamb(0.2, 0.0);
+  const double padded = closestAcceptedApproachToAJamb(0.2, 0.05);
+  std::printf("closest accepted centre-to-jamb distance: unpadded %.3f m, padded 0.05 m %.3f m (radius 0.2)\n",
+              unpadded, padded);
+  EXPECT_LT(unpadded, 0.2 - 0.02) << "the grid let the body overlap the jamb by more than 2 cm";
+  EXPECT_GE(padded, 0.2) << "the padded footprint still overlaps the jamb";
+  EXPECT_LT(padded, 0.2 + 0.06) << "the padding should not cost more than a cell of clearance";
 }

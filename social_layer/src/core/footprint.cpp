@@ -63,6 +63,19 @@ Footprint makeCircularFootprint(double radius, int n)
   return fp;
 }
 
+Footprint makeRobotFootprint(const std::string& footprint_string, double robot_radius, double padding)
+{
+  if (!(padding >= 0.0) || !std::isfinite(padding))
+    throw std::invalid_argument("footprint_padding must be >= 0 m, got " + std::to_string(padding));
+  if (footprint_string.empty())
+  {
+    if (!(robot_radius > 0.0) || !std::isfinite(robot_radius))
+      throw std::invalid_argument("robot_radius must be > 0 m, got " + std::to_string(robot_radius));
+    return makeCircularFootprint(robot_radius + padding);
+  }
+  return makeFootprint(padFootprint(parseFootprintString(footprint_string), padding));
+}
+
 std::vector<Point2> parseFootprintString(const std::string& text)
 {
   // Accept "[[x, y], [x, y], ...]" with any whitespace.

@@ -83,10 +83,7 @@ CostmapHost::CostmapHost(const std::string& name, ros::NodeHandle nh, tf2_ros::B
   core::Footprint fp;
   try
   {
-    fp = params_.footprint.empty() ?
-             core::makeCircularFootprint(params_.robot_radius) :
-             core::makeFootprint(core::padFootprint(core::parseFootprintString(params_.footprint),
-                                                    params_.footprint_padding));
+    fp = core::makeRobotFootprint(params_.footprint, params_.robot_radius, params_.footprint_padding);
   }
   catch (const std::invalid_argument& e)
   {

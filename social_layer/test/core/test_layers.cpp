@@ -329,6 +329,22 @@ TEST(InflationLayer, BadParametersAreRefused)
   EXPECT_THROW(InflationLayer{ p }, std::invalid_argument);
 }
 
+TEST(Footprint, RobotFootprintPadsTheRadiusCircleAsCostmap2dDoes)
+{
+  // costmap_2d (Costmap2DROS::setUnpaddedRobotFootprint) pads the footprint made from robot_radius too.
+  const Footprint round = makeRobotFootprint("", 0.2, 0.05);
+  EXPECT_NEAR(round.inscribed_radius, 0.25, 1e-12);
+  EXPECT_NEAR(round.circumscribed_radius, 0.25, 1e-12);  // still round: centre-cell collision test
+  for (const auto& p : round.polygon)
+    EXPECT_NEAR(std::hypot(p.x, p.y), 0.25, 1e-12);
+  EXPECT_NEAR(makeRobotFootprint("", 0.2, 0.0).inscribed_radius, 0.2, 1e-12);
+  const Footprint rect = makeRobotFootprint("[[0.3, 0.2], [-0.3, 0.2], [-0.3, -0.2], [0.3, -0.2]]", 9.0, 0.05);
+  EXPECT_NEAR(rect.inscribed_radius, 0.25, 1e-9);  // the polygon wins over robot_radius
+  EXPECT_THROW(makeRobotFootprint("", 0.2, -0.01), std::invalid_argument);
+  EXPECT_THROW(makeRobotFootprint("", std::nan(""), 0.0), std::invalid_argument);
+  EXPECT_THROW(makeRobotFootprint("[[0.3, 0.2]]", 0.2, 0.0), std::invalid_argument);
+}
+
 TEST(Footprint, ParsesCostmap2dStringAndComputesRadii)
 {
   const auto poly = parseFootprintString("[[0.3, 0.2], [-0.3, 0.2], [-0.3, -0.2], [0.3,-0.2]]");

@@ -31,6 +31,13 @@ Footprint makeCircularFootprint(double radius, int n = 16);
 std::vector<Point2> parseFootprintString(const std::string& text);
 //! Grow each vertex away from the origin by `padding` (m), as costmap_2d's footprint_padding.
 std::vector<Point2> padFootprint(const std::vector<Point2>& polygon, double padding);
+//! The robot's footprint as costmap_2d builds it from its parameters: the polygon `footprint_string`
+//! (costmap_2d's "[[x, y], ...]") when not empty, else a circle of `robot_radius`; either grown by
+//! `padding` (footprint_padding, m, >= 0): costmap_2d pads the radius footprint too. A padded circle
+//! stays a circle of robot_radius + padding (round: the centre-cell collision test still applies), and
+//! the padding covers the costmap's discretisation (a wall cell is marked lethal wherever in it the wall
+//! lies). @throws std::invalid_argument naming "footprint", "robot_radius" or "footprint_padding".
+Footprint makeRobotFootprint(const std::string& footprint_string, double robot_radius, double padding);
 //! Polygon placed at pose (x, y, yaw) in the world frame.
 std::vector<Point2> transformFootprint(double x, double y, double yaw, const std::vector<Point2>& polygon);
 //! Point-in-polygon test (even-odd rule).
