@@ -18,6 +18,11 @@ max_person_range: 50.0
 # Plausibility: people faster than this are not drawn (their egg would cover the costmap: sigma_h =
 # velocity_scale * speed), counted, with a throttled warning. m/s, > 0, default 5.0.
 max_person_speed: 5.0
+# Draw walkers (speed >= static_speed_threshold). false: standing people only, for the global costmap of a
+# navigator whose local planner predicts the walkers (a walker's zone where he is at planning time is not
+# where he will be when the robot gets there; drawn, it swings the route from side to side in a crowd).
+# Skipped walkers are counted, not warned about. bool, default true.
+draw_moving_people: true
 # Cost at the person's centre. cost units, (0, 252], default 252 (the highest non-obstacle cost).
 amplitude: 252.0
 # Rounded costs below this are not written; also sets the extent of the update box. cost units,

@@ -41,6 +41,9 @@ PeopleUpdate SocialLayer::setPeople(const std::vector<PersonState>& people, doub
       ++result.skipped_non_finite;
     else if (std::hypot(p.vx, p.vy) > params_.max_person_speed)
       ++result.skipped_too_fast;
+    else if (!params_.draw_moving_people &&
+             std::hypot(p.vx, p.vy) >= params_.personal_space.static_speed_threshold)
+      ++result.skipped_moving;
     else
       kept.push_back(p);
   }

@@ -112,6 +112,7 @@ core::SocialLayerParams loadSocialLayerParams(const ros::NodeHandle& nh)
   p.keep_time = getDouble(nh, "keep_time", p.keep_time);
   p.max_person_range = getDouble(nh, "max_person_range", p.max_person_range);
   p.max_person_speed = getDouble(nh, "max_person_speed", p.max_person_speed);
+  p.draw_moving_people = params::getBool(nh, "draw_moving_people", p.draw_moving_people);
   try
   {
     p.validate();

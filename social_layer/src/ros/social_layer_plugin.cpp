@@ -27,7 +27,7 @@ protected:
   {
     params::checkKeys(nh_, { "enabled", "people_topic", "keep_time", "amplitude", "cutoff", "sigma_static",
                              "static_speed_threshold", "velocity_scale", "sigma_min", "side_ratio", "rear_ratio",
-                             "body_radius", "max_person_range", "max_person_speed" },
+                             "body_radius", "max_person_range", "max_person_speed", "draw_moving_people" },
                       {});
     const core::SocialLayerParams p = loadSocialLayerParams(nh_);
     people_problems_ = std::make_unique<PeopleProblems>(name_);

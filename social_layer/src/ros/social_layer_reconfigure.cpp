@@ -20,6 +20,7 @@ SocialLayerConfig toConfig(const core::SocialLayerParams& p, bool enabled)
   c.keep_time = p.keep_time;
   c.max_person_range = p.max_person_range;
   c.max_person_speed = p.max_person_speed;
+  c.draw_moving_people = p.draw_moving_people;
   return c;
 }
 
@@ -38,6 +39,7 @@ core::SocialLayerParams fromConfig(const SocialLayerConfig& c)
   p.keep_time = c.keep_time;
   p.max_person_range = c.max_person_range;
   p.max_person_speed = c.max_person_speed;
+  p.draw_moving_people = c.draw_moving_people;
   return p;
 }
 

@@ -56,12 +56,15 @@ TEST(ConfigDefaults, SocialLayerYamlMatchesCoreDefaults)
     { "rear_ratio", d.personal_space.rear_ratio },
     { "body_radius", d.personal_space.body_radius },
   };
+  ASSERT_TRUE(yaml.count("draw_moving_people"));
+  EXPECT_EQ(yaml.at("draw_moving_people"), d.draw_moving_people ? "true" : "false");
   for (const auto& kv : expected)
   {
     ASSERT_TRUE(yaml.count(kv.first)) << kv.first << " is not documented in config/social_layer.yaml";
     EXPECT_NEAR(std::stod(yaml.at(kv.first)), kv.second, 1e-9) << kv.first;
   }
   for (const auto& kv : yaml)
-    EXPECT_TRUE(expected.count(kv.first) || kv.first == "enabled" || kv.first == "people_topic")
+    EXPECT_TRUE(expected.count(kv.first) || kv.first == "enabled" || kv.first == "people_topic" ||
+                kv.first == "draw_moving_people")
         << "config/social_layer.yaml has a key the layer does not know: " << kv.first;
 }

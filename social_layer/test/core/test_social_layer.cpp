@@ -146,6 +146,35 @@ TEST(SocialLayer, ImplausiblyFastPeopleAreSkippedAndCounted)
   EXPECT_EQ(f.layer->setPeople({ PersonState{ 0, 0, 4.9, 0 } }, f.now).accepted, 1u);
 }
 
+// A global costmap draws the standing people only (draw_moving_people false): a walker's zone where he is
+// when the route is planned is not where he will be when the robot gets there.
+TEST(SocialLayer, WithoutMovingPeopleOnlyTheStandingOnesAreDrawn)
+{
+  Fixture f;
+  SocialLayerParams p = f.layer->params();
+  p.draw_moving_people = false;
+  f.layer->setParams(p);
+  const double v_stand = 0.5 * p.personal_space.static_speed_threshold;
+  const PeopleUpdate u = f.layer->setPeople(
+      { PersonState{ 0.0, 0.0, v_stand, 0.0 }, PersonState{ 3.0, 3.0, 1.2, 0.0 },
+        PersonState{ -3.0, 3.0, 0.0, p.personal_space.static_speed_threshold } },
+      f.now);
+  EXPECT_EQ(u.accepted, 1u);
+  EXPECT_EQ(u.skipped_moving, 2u);
+  EXPECT_EQ(u.skipped_too_fast, 0u);
+  f.lcm.updateMap(0, 0, 0);
+  EXPECT_EQ(f.at(0.0, 0.0), costs::LETHAL_OBSTACLE);
+  EXPECT_EQ(f.at(3.0, 3.0), 0) << "the walker was drawn";
+  EXPECT_EQ(f.at(3.8, 3.0), 0);
+  EXPECT_EQ(f.at(-3.0, 3.0), 0);
+  // the default draws every plausible person
+  p.draw_moving_people = true;
+  f.layer->setParams(p);
+  EXPECT_EQ(f.layer->setPeople({ PersonState{ 3.0, 3.0, 1.2, 0.0 } }, f.now).accepted, 1u);
+  f.lcm.updateMap(0, 0, 0);
+  EXPECT_EQ(f.at(3.0, 3.0), costs::LETHAL_OBSTACLE);
+}
+
 TEST(SocialLayer, ImplausiblyFarPeopleAreDroppedAtTheUpdateAndCounted)
 {
   Fixture f;

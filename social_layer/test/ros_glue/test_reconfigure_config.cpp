@@ -69,8 +69,9 @@ bool valid(const std::string& name, double value)
 TEST(SocialLayerCfg, EveryParameterIsMapped)
 {
   for (const auto& d : SocialLayerConfig::__getParamDescriptions__())
-    EXPECT_TRUE(d->name == "enabled" || fields().count(d->name)) << "cfg parameter " << d->name << " not mapped";
-  EXPECT_EQ(SocialLayerConfig::__getParamDescriptions__().size(), fields().size() + 1);
+    EXPECT_TRUE(d->name == "enabled" || d->name == "draw_moving_people" || fields().count(d->name))
+        << "cfg parameter " << d->name << " not mapped";
+  EXPECT_EQ(SocialLayerConfig::__getParamDescriptions__().size(), fields().size() + 2);  // + the two bools
 }
 
 TEST(SocialLayerCfg, DefaultsAreTheStructDefaults)
@@ -78,6 +79,7 @@ TEST(SocialLayerCfg, DefaultsAreTheStructDefaults)
   SocialLayerConfig d = SocialLayerConfig::__getDefault__();
   SocialLayerParams p;
   EXPECT_TRUE(d.enabled);
+  EXPECT_EQ(d.draw_moving_people, p.draw_moving_people);
   for (const auto& f : fields())
     EXPECT_NEAR(f.second.cfg(d), f.second.core(p), 1e-12) << f.first;
 }
@@ -112,11 +114,13 @@ TEST(SocialLayerCfg, AValidValueIsNeverClamped)
   p.keep_time = 45.0;
   p.max_person_range = 2000.0;
   p.personal_space.body_radius = 1.5;
+  p.draw_moving_people = false;  // a global costmap's setting survives every reconfigure
   p.validate();
   SocialLayerConfig c = social_layer::toConfig(p, false);
   c.__clamp__();
   const SocialLayerParams back = social_layer::fromConfig(c);
   EXPECT_FALSE(c.enabled);
+  EXPECT_FALSE(back.draw_moving_people);
   for (const auto& f : fields())
   {
     SocialLayerParams a = p, b = back;

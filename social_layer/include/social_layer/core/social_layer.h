@@ -2,7 +2,10 @@
 // space. People older than keep_time are dropped; an empty set clears the layer; the previous cycle's
 // box is merged into the bounds so cells a person has left are repainted (no ghosts). Implausible people
 // are never drawn: faster than max_person_speed (refused by setPeople) or farther than max_person_range
-// from the robot (dropped by updateBounds, where the robot pose is known); both are counted.
+// from the robot (dropped by updateBounds, where the robot pose is known); both are counted. With
+// draw_moving_people false only standing people (speed below static_speed_threshold) are drawn: for a
+// global costmap, where a walker's zone at the time of planning is not where he will be when the robot
+// gets there (the local planner predicts walkers); the moving ones are counted, not drawn.
 #pragma once
 
 #include <functional>
@@ -23,6 +26,7 @@ struct SocialLayerParams
   double keep_time = 1.0;  // s, people whose stamp is older are dropped, > 0
   double max_person_range = 50.0;  // m, people farther from the robot are implausible (not drawn), > 0
   double max_person_speed = 5.0;  // m/s, faster people are implausible (not drawn), > 0
+  bool draw_moving_people = true;  // false: people at or above static_speed_threshold are not drawn
   //! @throws std::invalid_argument naming the parameter.
   void validate() const;
 };
@@ -33,6 +37,7 @@ struct PeopleUpdate
   std::size_t accepted = 0;
   std::size_t skipped_non_finite = 0;  // NaN/inf position or velocity: skipped
   std::size_t skipped_too_fast = 0;  // speed above max_person_speed: skipped
+  std::size_t skipped_moving = 0;  // walking while draw_moving_people is false: not drawn (not a problem)
 };
 
 class SocialLayer : public Layer
