@@ -29,7 +29,8 @@ from social_common.yaml_files import read_yaml_mapping
 LETHAL_COST = 254
 #: Keys of config/social_layer.yaml that configure the layer's ROS glue (input handling and plausibility
 #: limits), not the cost model.
-LAYER_ONLY_KEYS = ("enabled", "people_topic", "keep_time", "max_person_range", "max_person_speed")
+LAYER_ONLY_KEYS = ("enabled", "people_topic", "keep_time", "max_person_range", "max_person_speed",
+                   "draw_moving_people")
 
 
 #: The social layer's parameter file: the costmaps load it, and it gives this model its defaults.
