@@ -355,7 +355,8 @@ void CostmapView::evaluate(const Trajectory& traj, FootprintStats& stats) const
       return;
     }
     stats.max_cost = std::max(stats.max_cost, last_cost.max_cost);
-    stats.social_cost += static_cast<double>(last_cost.social) * traj.dt;
+    if (last_cost.social > social_floor_)
+      stats.social_cost += static_cast<double>(last_cost.social - social_floor_) * traj.dt;
     stats.min_clearance = std::min(stats.min_clearance, clearance(p));
   }
 }

@@ -273,6 +273,7 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
   if (grid.data == nullptr || grid.size_x == 0 || grid.size_y == 0)
     return zeroResult(PlanStatus::kInvalidInput, "empty costmap");
   view_.update(grid);
+  view_.setSocialFloor(0);
 
   const double d_goal = std::hypot(goal_.x - robot.x, goal_.y - robot.y);
   const bool within_xy = d_goal <= params_.goal.xy_goal_tolerance;
@@ -300,6 +301,11 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
   ctx.view = &view_;
   ctx.limits = &params_.limits;
   ctx.people = &people_;
+  // The goal's own social cost (the user chose it, perhaps inside someone's personal space) is the floor of
+  // the social term (CostmapView::setSocialFloor; predicted_social does the same per person).
+  const PoseCost at_goal = view_.poseCost(goal_);
+  if (!at_goal.colliding())
+    view_.setSocialFloor(at_goal.social);
   scorer_.prepare(ctx);
 
   // A smoother command within V_d: the angular-jerk window of the last commands, unless it leaves

@@ -35,7 +35,18 @@ void PredictedSocialCritic::prepare(const core::CriticContext& ctx)
     if (!core::predictable(p, params_.horizon))
       continue;
     const double reach = core::personalSpaceReach(p.state, ps, robot_radius_);
-    people_.push_back(Person{ p.state, std::max(0.0, p.age), reach * reach });
+    // the person's cost at the goal (at the robot's circle point nearest them, as scored below)
+    std::uint8_t floor = 0;
+    sl::PersonState now;
+    if (core::predictAt(p.state, std::max(0.0, p.age), 0.0, params_.horizon, now))
+    {
+      const double dx = now.x - ctx.goal.x, dy = now.y - ctx.goal.y;
+      const double d = std::hypot(dx, dy);
+      const double s = d > robot_radius_ ? robot_radius_ / d : 1.0;
+      if (d * d <= reach * reach)
+        floor = sl::personalSpaceCost(now, ps, ctx.goal.x + s * dx, ctx.goal.y + s * dy);
+    }
+    people_.push_back(Person{ p.state, std::max(0.0, p.age), reach * reach, floor });
   }
 }
 
@@ -68,7 +79,9 @@ core::CriticScore PredictedSocialCritic::score(const core::Trajectory& traj, con
       // touching: then the person's centre itself).
       const double d = std::sqrt(d_sq);
       const double s = d > robot_radius_ ? robot_radius_ / d : 1.0;
-      highest = std::max(highest, sl::personalSpaceCost(at, ps, q.x + s * dx, q.y + s * dy));
+      const std::uint8_t cost = sl::personalSpaceCost(at, ps, q.x + s * dx, q.y + s * dy);
+      if (cost > p.floor)
+        highest = std::max(highest, static_cast<std::uint8_t>(cost - p.floor));
     }
     sum += static_cast<double>(highest) * traj.dt;
   }

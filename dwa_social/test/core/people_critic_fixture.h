@@ -24,6 +24,7 @@ struct PeopleCriticFixture
     ctx.view = &view;
     ctx.people = &people;
     ctx.robot = core::Pose2{ 0, 0, 0 };  // heading +x
+    ctx.goal = core::Pose2{ 100, 0, 0 };  // far ahead: nobody's personal space reaches it (no social floor)
   }
 };
 }  // namespace test

@@ -433,3 +433,24 @@ TEST(CostmapViewConvention, PaddingTheRoundFootprintByACellKeepsTheTrueBodyOffAW
   EXPECT_GE(padded, 0.2) << "the padded footprint still overlaps the jamb";
   EXPECT_LT(padded, 0.2 + 0.06) << "the padding should not cost more than a cell of clearance";
 }
+
+TEST(CostmapView, SocialCostsUpToTheFloorAreNotSummed)
+{
+  auto m = grid();
+  for (unsigned i = 0; i < 80; ++i)
+    m.setCost(i, 40, 60);  // a band of personal-space cost 60 along y = 2.025
+  CostmapView view;
+  prepare(view, m, social_layer::core::makeCircularFootprint(0.2));
+  Trajectory traj;
+  rollout(Pose2{ 0.5, 2.025, 0.0 }, 0.5, 0.0, RolloutParams{}, traj);
+  FootprintStats st;
+  view.evaluate(traj, st);
+  const double full = st.social_cost;
+  ASSERT_GT(full, 0.0);
+  view.setSocialFloor(20);
+  view.evaluate(traj, st);
+  EXPECT_NEAR(st.social_cost, full * (60.0 - 20.0) / 60.0, 1e-9);
+  view.setSocialFloor(60);
+  view.evaluate(traj, st);
+  EXPECT_EQ(st.social_cost, 0.0);
+}

@@ -220,3 +220,25 @@ TEST(PredictedSocial, ExtrapolationIsConstantVelocity)
   EXPECT_DOUBLE_EQ(p.vx, 0.5);
   EXPECT_DOUBLE_EQ(p.vy, 1.2);
 }
+
+// A goal inside a person's personal space: the person's cost at the goal is not scored (the floor the user
+// chose), only what lies above it.
+TEST(PredictedSocial, TheCostAtTheGoalIsTheFloorOfEachPersonsCost)
+{
+  test::PeopleCriticFixture f;
+  f.people.push_back(core::PredictedPerson{ social_layer::core::PersonState{ 1.0, 0.0, 0.0, 0.0 }, 0.0 });
+  critics::PredictedSocialCritic critic(1.0, core::PredictionParams{});
+  core::Trajectory t;
+  core::rollout(core::Pose2{ 0, 0, 0 }, 0.2, 0.0, core::RolloutParams{}, t);  // towards the person
+  critic.prepare(f.ctx);
+  const double no_floor = critic.score(t, core::FootprintStats{}).raw;
+  ASSERT_GT(no_floor, 0.0);
+  f.ctx.goal = core::Pose2{ 0.3, 0.0, 0.0 };  // the goal 0.7 m from the person: inside the zone
+  critic.prepare(f.ctx);
+  const double floored = critic.score(t, core::FootprintStats{}).raw;
+  EXPECT_LT(floored, no_floor);
+  EXPECT_GT(floored, 0.0) << "the poses nearer the person than the goal still cost";
+  f.ctx.goal = core::Pose2{ 0.6, 0.0, 0.0 };  // deeper than every pose of the trajectory (it ends at 0.34 m)
+  critic.prepare(f.ctx);
+  EXPECT_EQ(critic.score(t, core::FootprintStats{}).raw, 0.0);
+}

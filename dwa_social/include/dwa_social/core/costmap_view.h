@@ -109,6 +109,12 @@ public:
   bool isRound() const { return round_; }
   //! m, distance from the footprint at `pose` to the nearest lethal cell, in [0, clearance_max].
   double clearance(const Pose2& pose) const;
+  //! Social costs up to `floor` are not summed into FootprintStats::social_cost (each pose adds
+  //! max(0, social - floor) dt): the planner sets the social cost of the goal itself, which the user chose
+  //! (a goal inside someone's personal space, handing something over), so a way that goes no deeper into
+  //! personal space than the goal costs nothing and the robot is not kept circling the goal. 0 = all.
+  void setSocialFloor(std::uint8_t floor) { social_floor_ = floor; }
+  std::uint8_t socialFloor() const { return social_floor_; }
   //! One pass over the trajectory's poses (pose 0, the robot now, is never a collision).
   void evaluate(const Trajectory& traj, FootprintStats& stats) const;
 
@@ -132,6 +138,7 @@ private:
 
   bool unknown_is_lethal_;
   double clearance_max_;
+  std::uint8_t social_floor_ = 0;
   sl::Footprint footprint_;
   bool have_footprint_ = false;
   double offsets_resolution_ = 0.0;

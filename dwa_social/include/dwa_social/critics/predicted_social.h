@@ -49,6 +49,7 @@ private:
     social_layer::core::PersonState state;  // at its stamp
     double age;  // s, >= 0
     double reach_sq;  // m^2, (cutoff extent of the personal space + robot radius)^2
+    std::uint8_t floor;  // the person's cost at the goal now (see CostmapView::setSocialFloor), not scored
   };
   core::PredictionParams params_;
   double robot_radius_ = 0.0;  // m, circumscribed radius of the footprint
