@@ -169,6 +169,11 @@ DWASocialPlannerROS:
   # leaves no admissible trajectory (then the whole dynamic window is sampled). rad/s^3, >= 0 (0 = off),
   # default 0 (off: see dwa_social/README.md, "Tried on the dev suite").
   jerk_lim_theta: 0.0
+  # Command hysteresis: the best trajectory keeping the last commanded turn rate wins unless another scores
+  # more than this higher (objective G: the weighted sum of the normalised critic terms). Near-ties between
+  # neighbouring turn rates then no longer flip the command for one cycle. G units, >= 0 (0 = off),
+  # default 0.
+  command_hysteresis: 0.0
   # Evasion: when the chosen command (or standing still) would let a person, predicted with constant
   # velocity, come within body_radius + predicted_social_margin + the robot's radius, take instead the
   # trajectory refused by nothing but predicted_social (no obstacle, admissible) that keeps the largest

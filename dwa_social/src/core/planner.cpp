@@ -444,6 +444,19 @@ int Planner::evaluateWindow(const Pose2& robot, const VelocityWindow& win)
     }
   }
   scorer_.finalise(table_);
+  // Command hysteresis: keep the last turn rate unless something else scores clearly higher.
+  const int best = table_.best();
+  if (params_.command_hysteresis > 0.0 && best >= 0 && snap_samples_ && have_last_cmd_)
+  {
+    int hold = -1;
+    for (std::size_t k = 0; k < n; ++k)
+      if (!table_.rejected(k) && candidates_[k].w == hold_w_ &&
+          (hold < 0 || table_.total(k) > table_.total(static_cast<std::size_t>(hold))))
+        hold = static_cast<int>(k);
+    if (hold >= 0 && table_.total(static_cast<std::size_t>(hold)) >=
+                         table_.total(static_cast<std::size_t>(best)) - params_.command_hysteresis)
+      table_.best_ = hold;
+  }
   return table_.best();
 }
 

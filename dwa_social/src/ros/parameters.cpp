@@ -93,7 +93,7 @@ const std::set<std::string>& plannerKeys()
       "sim_time", "sim_granularity", "angular_sim_granularity", "vx_samples", "vth_samples", "xy_goal_tolerance",
       "yaw_goal_tolerance", "latch_xy_goal_tolerance", "rotate_gain", "clearance_max", "unknown_is_lethal",
       "prediction_horizon", "predicted_social_margin", "yield_distance",
-      "jerk_lim_theta", "stall_time", "stall_relax_factor", "stall_min_scale", "stall_resume_distance",
+      "jerk_lim_theta", "command_hysteresis", "stall_time", "stall_relax_factor", "stall_min_scale", "stall_resume_distance",
       "evade_people", "critics"
     };
     for (const std::string& c : core::knownCritics())
@@ -158,6 +158,7 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   p.unknown_is_lethal = sp::getBool(nh, "unknown_is_lethal", p.unknown_is_lethal);
   p.yield_distance = sp::getDouble(nh, "yield_distance", p.yield_distance);
   p.jerk_lim_theta = sp::getDouble(nh, "jerk_lim_theta", p.jerk_lim_theta);
+  p.command_hysteresis = sp::getDouble(nh, "command_hysteresis", p.command_hysteresis);
   p.evade_people = sp::getBool(nh, "evade_people", p.evade_people);
   p.stall.stall_time = sp::getDouble(nh, "stall_time", p.stall.stall_time);
   p.stall.relax_factor = sp::getDouble(nh, "stall_relax_factor", p.stall.relax_factor);

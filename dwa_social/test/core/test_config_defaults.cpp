@@ -108,6 +108,7 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "passing/offset", d.passing_offset },
     { "yield_distance", d.yield_distance },
     { "jerk_lim_theta", d.jerk_lim_theta },
+    { "command_hysteresis", d.command_hysteresis },
     { "progress/scale", d.weights.progress },
     { "progress/norm_floor", d.progress_norm_floor },
     { "stall_time", d.stall.stall_time },

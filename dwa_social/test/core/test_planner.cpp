@@ -343,3 +343,28 @@ TEST(Planner, AngularJerkWindowIsDroppedWhenNothingInsideIsAdmissible)
   EXPECT_TRUE(planner.jerkWindowDropped());
   EXPECT_GT(std::fabs(r.w), 0.3);
 }
+
+// Command hysteresis: a goal a little to the left makes a slight left turn score best; with the hysteresis
+// the straight command of the last cycle is kept (it scores within the margin), without it the turn wins;
+// a goal far to the left beats any small margin.
+TEST(Planner, CommandHysteresisKeepsTheLastTurnRateAgainstANearTie)
+{
+  Costmap m(100, 100, 0.05, 0.0, 0.0);
+  const auto secondCommand = [&](double hysteresis, double goal_y) {
+    PlannerParams p = params();
+    p.command_hysteresis = hysteresis;
+    Planner planner = makePlanner(p);
+    planner.setGoal(Pose2{ 4.5, 2.5, 0.0 });
+    const PlanResult first = planner.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 0.5, 0.0, m.view());
+    EXPECT_EQ(first.w, 0.0);  // straight at a goal straight ahead
+    planner.moveGoal(Pose2{ 4.5, goal_y, 0.0 });
+    return planner.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 0.5, 0.0, m.view());
+  };
+  EXPECT_GT(secondCommand(0.0, 2.75).w, 0.0);  // the near-tie turn wins without hysteresis
+  EXPECT_EQ(secondCommand(0.02, 2.75).w, 0.0);  // kept: the goal is 4 deg off
+  EXPECT_GT(secondCommand(0.02, 3.5).w, 0.0);  // 16 deg off: a clear reason to turn still wins
+  EXPECT_EQ(secondCommand(0.1, 3.5).w, 0.0);  // ... unless the margin is larger than that gain
+  PlannerParams bad = params();
+  bad.command_hysteresis = -0.1;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}

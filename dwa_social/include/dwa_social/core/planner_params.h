@@ -69,6 +69,12 @@ struct PlannerParams
   //! within the angularJerkWindow of the last two commands (dropped for a cycle when that leaves no
   //! admissible trajectory); 0 = off, >= 0.
   double jerk_lim_theta = 0.0;
+  //! Command hysteresis (objective G units, the weighted sum of normalised critic terms): the best
+  //! trajectory that keeps the last commanded turn rate (the exact sample velocity_samples.h anchors) is
+  //! chosen unless another one scores more than this much higher. Near-ties between neighbouring turn
+  //! rates no longer flip the command for a cycle (the one-cycle blips that make the angular jerk); a
+  //! real reason to turn (a person, the plan) wins by more. >= 0, 0 = off.
+  double command_hysteresis = 0.0;
   //! Evade a person predicted to walk into the robot instead of stopping in its way (evasion.h).
   bool evade_people = true;
   //! Relaxing the social critics' weights when the robot stands still while following (stall_relaxation.h).
