@@ -379,8 +379,13 @@ int Planner::evasiveCandidate(const Pose2& robot, int best, double& kept_distanc
   const double reach = params_.prediction.personal_space.body_radius + params_.prediction.margin +
                        view_.footprint().circumscribed_radius;
   const Trajectory& any = candidates_[0];
-  kept_distance = best >= 0 ? minPredictedDistance(candidates_[static_cast<std::size_t>(best)], people_, horizon)
-                            : minPredictedDistanceStanding(robot, any.duration(), any.dt, people_, horizon);
+  // Look as far ahead as the prediction does: a walker closing from behind is seen early enough to step
+  // aside (evasion.h); each trajectory goes on straight past its rollout.
+  const double look_ahead = horizon;
+  kept_distance = best >= 0 ? minPredictedDistance(candidates_[static_cast<std::size_t>(best)], people_, horizon,
+                                                   look_ahead)
+                            : minPredictedDistanceStanding(robot, std::max(any.duration(), look_ahead), any.dt,
+                                                           people_, horizon);
   if (kept_distance > reach)
     return -1;  // nobody comes too near with the normal command
   int pick = -1;
@@ -390,7 +395,7 @@ int Planner::evasiveCandidate(const Pose2& robot, int best, double& kept_distanc
     // only trajectories nothing but the prediction refused (no obstacle, admissible, no oscillation)
     if (table_.rejected(i) && std::string(table_.rejection(i).critic) != "predicted_social")
       continue;
-    const double d = minPredictedDistance(candidates_[i], people_, horizon);
+    const double d = minPredictedDistance(candidates_[i], people_, horizon, look_ahead);
     if (d > pick_distance)
     {
       pick_distance = d;

@@ -42,3 +42,19 @@ TEST(Evasion, AgeAdvancesThePredictionAndNonFiniteOrNobodyIsFarAway)
   EXPECT_NEAR(minPredictedDistanceStanding(Pose2{}, 2.0, 0.1, people, 3.0), 1.0, 1e-9);
   EXPECT_TRUE(std::isinf(minPredictedDistance(straight(0.3, 0.1, 10), {}, 3.0)));
 }
+
+TEST(Evasion, LookAheadContinuesTheTrajectoryStraightPastItsRollout)
+{
+  // walker 4 m behind at 1.56 m/s, robot ahead at 0.5 m/s: they meet after 4 / 1.06 = 3.8 s
+  const std::vector<PredictedPerson> people{ PredictedPerson{ sl::PersonState{ -4.0, 0.0, 1.56, 0.0 }, 0.0 } };
+  const Trajectory t = straight(0.5, 0.1, 17);  // the 1.7 s rollout: 4 - 1.06 * 1.7 = 2.2 m left
+  EXPECT_NEAR(minPredictedDistance(t, people, 5.0), 4.0 - 1.06 * 1.7, 1e-9);
+  // looking 3 s ahead, the robot going on at 0.5 m/s: 4 - 1.06 * 3 = 0.82 m
+  EXPECT_NEAR(minPredictedDistance(t, people, 5.0, 3.0), 4.0 - 1.06 * 3.0, 1e-9);
+  // 4 s ahead: they meet (0.04 m at 3.8 s on the 0.1 s grid)
+  EXPECT_LT(minPredictedDistance(t, people, 5.0, 4.0), 0.1);
+  // the prediction horizon still bounds it
+  EXPECT_NEAR(minPredictedDistance(t, people, 3.0, 4.0), 4.0 - 1.06 * 3.0, 1e-9);
+  // a look-ahead shorter than the rollout changes nothing
+  EXPECT_NEAR(minPredictedDistance(t, people, 5.0, 1.0), 4.0 - 1.06 * 1.7, 1e-9);
+}

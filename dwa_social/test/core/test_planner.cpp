@@ -291,6 +291,9 @@ TEST(Planner, AngularJerkLimitBoundsTheChangeOfTurnAcceleration)
   Costmap m(120, 120, 0.05, 0.0, 0.0);
   PlannerParams p = params();
   p.jerk_lim_theta = 3.0;
+  // the jerk window alone: the command hysteresis (an alternative smoother, applied only in the cycles the
+  // window does not constrain) would hold a turn rate across the start-up cycles this test steps through
+  p.command_hysteresis = 0.0;
   Planner planner = makePlanner(p);
   planner.setGoal(Pose2{ 1.0, 5.0, 0.0 });  // behind-left: wants to turn hard
   Pose2 robot{ 3.0, 3.0, 0.0 };

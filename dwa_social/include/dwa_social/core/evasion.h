@@ -24,7 +24,11 @@ namespace core
 {
 //! Smallest centre distance (m) between the trajectory's poses (pose k at k dt s) and every person
 //! extrapolated to that time (age + k dt <= horizon); +inf when nothing is in range of the horizon.
-double minPredictedDistance(const Trajectory& traj, const std::vector<PredictedPerson>& people, double horizon);
+//! `look_ahead` (s): past its last pose the trajectory goes on straight at its speed v, every dt, until
+//! this time (the robot keeps going; a walker closing from behind at 1 m/s more than the robot is seen
+//! 3 s before contact instead of the rollout's 1.7 s, early enough to step aside); 0 = the poses only.
+double minPredictedDistance(const Trajectory& traj, const std::vector<PredictedPerson>& people, double horizon,
+                            double look_ahead = 0.0);
 
 //! The same for a robot standing at `pose` for `duration` s sampled every `dt` s.
 double minPredictedDistanceStanding(const Pose2& pose, double duration, double dt,

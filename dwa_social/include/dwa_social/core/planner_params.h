@@ -73,8 +73,9 @@ struct PlannerParams
   //! trajectory that keeps the last commanded turn rate (the exact sample velocity_samples.h anchors) is
   //! chosen unless another one scores more than this much higher. Near-ties between neighbouring turn
   //! rates no longer flip the command for a cycle (the one-cycle blips that make the angular jerk); a
-  //! real reason to turn (a person, the plan) wins by more. >= 0, 0 = off.
-  double command_hysteresis = 0.0;
+  //! real reason to turn (a person, the plan) wins by more. >= 0, 0 = off; 0.02 keeps a command against
+  //! a goal ~5 deg off at 3.5 m (dev suite, seed 1: social success 22/27 -> 26/27, dwa_social/README.md).
+  double command_hysteresis = 0.02;
   //! Evade a person predicted to walk into the robot instead of stopping in its way (evasion.h).
   bool evade_people = true;
   //! Relaxing the social critics' weights when the robot stands still while following (stall_relaxation.h).
