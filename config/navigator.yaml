@@ -178,11 +178,13 @@ DWASocialPlannerROS:
   # velocity, come within body_radius + predicted_social_margin + the robot's radius, take instead the
   # trajectory refused by nothing but predicted_social (no obstacle, admissible) that keeps the largest
   # predicted distance, if it keeps >= 0.05 m more: the robot gets out of the way of a walker who will
-  # not yield (an inattentive overtaker) instead of stopping in its line. It looks prediction_horizon
-  # ahead, each trajectory going on straight past its rollout (a walker closing at 1 m/s is seen 3 s
-  # before contact, not the rollout's 1.7 s). Needs
+  # not yield (an inattentive overtaker) instead of stopping in its line. Needs
   # predicted_social/scale > 0. bool, default true.
   evade_people: true
+  # How far ahead the evasion judges predicted distances, each trajectory continued straight past its
+  # rollout (3 s: a walker closing at 1 m/s is seen 3 s before contact, not sim_time's 1.7 s). s, [0, 60],
+  # default 0 (the rollout only: not better on the dev suite, see dwa_social/README.md).
+  evasion_look_ahead: 0.0
   # Stall relaxation: while following a plan the robot commanded |v| < 0.05 m/s for this long (standing
   # at the edge of a standing group's personal space, every forward trajectory costing more than it
   # earns), the weights of social, predicted_social and passing are scaled by stall_relax_factor, again

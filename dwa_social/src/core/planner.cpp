@@ -379,9 +379,8 @@ int Planner::evasiveCandidate(const Pose2& robot, int best, double& kept_distanc
   const double reach = params_.prediction.personal_space.body_radius + params_.prediction.margin +
                        view_.footprint().circumscribed_radius;
   const Trajectory& any = candidates_[0];
-  // Look as far ahead as the prediction does: a walker closing from behind is seen early enough to step
-  // aside (evasion.h); each trajectory goes on straight past its rollout.
-  const double look_ahead = horizon;
+  // Past the rollout, each trajectory going on straight (evasion.h; 0 = the rollout only).
+  const double look_ahead = params_.evasion_look_ahead;
   kept_distance = best >= 0 ? minPredictedDistance(candidates_[static_cast<std::size_t>(best)], people_, horizon,
                                                    look_ahead)
                             : minPredictedDistanceStanding(robot, std::max(any.duration(), look_ahead), any.dt,

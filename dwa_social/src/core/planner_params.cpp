@@ -30,6 +30,8 @@ void PlannerParams::validate() const
   requireParam(passing_offset > 0.0 && passing_offset <= 10.0, "passing_offset", passing_offset, "in (0, 10] (m)");
   requireParam(yield_distance >= 0.0, "yield_distance", yield_distance, ">= 0 (m)");
   requireParam(jerk_lim_theta >= 0.0, "jerk_lim_theta", jerk_lim_theta, ">= 0 (rad/s^3)");
+  requireParam(evasion_look_ahead >= 0.0 && evasion_look_ahead <= 60.0, "evasion_look_ahead", evasion_look_ahead,
+               "in [0, 60] (s)");
   requireParam(command_hysteresis >= 0.0 && std::isfinite(command_hysteresis), "command_hysteresis",
                command_hysteresis, ">= 0 (objective units)");
   requireParam(goal.xy_goal_tolerance > 0.0, "xy_goal_tolerance", goal.xy_goal_tolerance, "> 0 (m)");

@@ -109,6 +109,7 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "yield_distance", d.yield_distance },
     { "jerk_lim_theta", d.jerk_lim_theta },
     { "command_hysteresis", d.command_hysteresis },
+    { "evasion_look_ahead", d.evasion_look_ahead },
     { "progress/scale", d.weights.progress },
     { "progress/norm_floor", d.progress_norm_floor },
     { "stall_time", d.stall.stall_time },

@@ -78,6 +78,10 @@ struct PlannerParams
   double command_hysteresis = 0.02;
   //! Evade a person predicted to walk into the robot instead of stopping in its way (evasion.h).
   bool evade_people = true;
+  //! s, how far ahead the evasion judges the predicted distances, each trajectory continued straight past
+  //! its rollout (a walker closing at 1 m/s is then seen this long before contact); 0 = the rollout only
+  //! (sim_time), >= 0. Off by default: on the dev suite it did not beat the rollout (dwa_social/README.md).
+  double evasion_look_ahead = 0.0;
   //! Relaxing the social critics' weights when the robot stands still while following (stall_relaxation.h).
   StallRelaxationParams stall;
   PredictionParams prediction;  // predictive social critic (personal_space: the social layer's values)
