@@ -78,3 +78,26 @@ def test_scan_features_are_shape_then_context_columns():
     full = scan_features(clusters, scan.ranges, scan.range_min, scan.range_max, scan.angle_increment)
     assert full.shape == (clusters.n_clusters, len(FEATURE_NAMES))
     assert FEATURE_NAMES == SHAPE_FEATURE_NAMES + CONTEXT_FEATURE_NAMES
+
+
+def test_wider_neighbourhood_of_a_chair_against_a_person_in_free_space():
+    chair = [(2.0 + dx, dy, 0.025) for dx in (0.0, 0.45) for dy in (-0.22, 0.22)]
+    person = [(2.0, 3.0, 0.06), (2.1, 3.3, 0.06)]
+    scan = render_synthetic_scan(chair + person)
+    clusters = clustered(scan)
+    f = context_features(clusters, scan.ranges, scan.range_min, scan.range_max, scan.angle_increment)
+    front = nearest_cluster(clusters, (1.99, 0.22))
+    leg = nearest_cluster(clusters, (1.95, 3.0))
+    # The chair's front leg: its other legs are the 2nd and 3rd neighbours, all within 1.2 m.
+    assert f[front, COL["second_nearest_cluster_distance"]] < 0.6
+    assert f[front, COL["third_nearest_cluster_distance"]] < 0.7
+    assert f[front, COL["clusters_within_wide_radius"]] >= 2
+    # The person's leg: one neighbour (the other leg), the chair farther than 2 m.
+    assert f[leg, COL["nearest_cluster_distance"]] < 0.4
+    assert f[leg, COL["second_nearest_cluster_distance"]] > 2.0
+    assert f[leg, COL["clusters_within_wide_radius"]] == 1
+    assert f[leg, COL["clusters_within_room_radius"]] == 1
+    # Capped where there are fewer clusters than neighbours asked for.
+    single = clustered(render_synthetic_scan([(2.0, 0.0, 0.06)]))
+    g = context_features(single, render_synthetic_scan([(2.0, 0.0, 0.06)]).ranges, 0.03, 11.0, 0.006)
+    assert g[0, COL["third_nearest_cluster_distance"]] == NEIGHBOUR_DISTANCE_CAP

@@ -99,3 +99,31 @@ def test_ld19_style_360_degree_scan_detects_a_person_whose_leg_straddles_the_sea
     result = detector.detect(scan)
     assert len(result.people) == 1
     np.testing.assert_allclose(result.people[0].position[:2], [-2.0, 0.12], atol=0.02)
+
+
+class Constant:
+    """A classifier that calls every cluster a leg with the same probability."""
+
+    def __init__(self, p):
+        self.p = p
+
+    def predict_proba(self, features):
+        return np.full(features.shape[0], self.p)
+
+
+def test_a_weak_lone_leg_is_reported_only_shortly_after_a_confident_person_there():
+    params = LegDetectorParams(leg_probability_threshold=0.5, lone_leg_probability_threshold=0.9,
+                               lone_leg_track_memory=1.0, lone_leg_track_radius=0.5)
+    det = LegDetector(params, Constant(0.7))
+    pair = render_synthetic_scan(circles=[(2.0, 0.2, 0.06), (2.0, -0.2, 0.06)])
+    lone = render_synthetic_scan(circles=[(2.05, 0.1, 0.06)])
+    assert det.detect(lone, 10.0).people == []              # nothing remembered yet
+    assert len(det.detect(pair, 10.1).people) == 1          # a pair: confident, remembered
+    assert len(det.detect(lone, 10.5).people) == 1          # near it 0.4 s later: reported
+    assert det.detect(lone, 11.5).people == []              # 1.4 s after the pair: forgotten
+    # (the lone leg at 10.5 s did not refresh the memory)
+    assert len(det.detect(pair, 12.0).people) == 1
+    assert len(det.detect(lone, 12.2).people) == 1
+    det.reset()
+    assert det.detect(lone, 12.3).people == []
+    assert LegDetector(params, Constant(0.7)).detect(lone).people == []    # no stamp: stateless

@@ -57,3 +57,4 @@ def test_config_carries_the_thresholds_the_committed_model_was_selected_with():
     assert float(meta["lone_leg_probability_threshold"]) == \
         pytest.approx(config["lone_leg_probability_threshold"])
     assert (meta["publish_lone_legs"] == "True") == config["publish_lone_legs"]
+    assert float(meta["lone_leg_track_memory"]) == pytest.approx(config["lone_leg_track_memory"])

@@ -27,7 +27,7 @@ def test_two_close_legs_are_one_person_at_the_midpoint_with_higher_confidence():
 
 
 def test_lone_leg_is_a_less_confident_and_less_certain_person():
-    params = LegDetectorParams()
+    params = LegDetectorParams(lone_leg_probability_threshold=0.7)   # lone legs of p 0.8 reported
     far = pair_legs([leg(2.0, 0.0, 0.8), leg(2.0, 2.0, 0.8)], params)
     pair = pair_legs([leg(2.0, 0.0, 0.8), leg(2.0, 0.3, 0.8)], params)[0]
     assert len(far) == 2
@@ -38,7 +38,7 @@ def test_lone_leg_is_a_less_confident_and_less_certain_person():
 
 
 def test_each_leg_joins_at_most_one_person_closest_pair_first():
-    params = LegDetectorParams(max_leg_pair_distance=0.6)
+    params = LegDetectorParams(max_leg_pair_distance=0.6, lone_leg_probability_threshold=0.7)
     legs = [leg(1.0, 0.0, k=0), leg(1.0, 0.2, k=1), leg(1.0, 0.5, k=2)]
     people = pair_legs(legs, params)
     assert len(people) == 2
@@ -69,3 +69,17 @@ def test_a_lone_leg_needs_the_lone_leg_threshold_a_paired_one_does_not():
     assert len(pair_legs([leg(1.0, 0.0, 0.95)], params)) == 1
     pair = pair_legs([leg(1.0, 0.0, 0.6), leg(1.0, 0.3, 0.6)], params)
     assert len(pair) == 1 and pair[0].confidence == pytest.approx(1 - 0.4 * 0.4)
+
+
+def test_a_weak_lone_leg_is_reported_only_near_a_recent_person_and_is_not_confident():
+    from human_tracker.core.leg_pairing import pair_legs_confident
+
+    params = LegDetectorParams(leg_probability_threshold=0.5, lone_leg_probability_threshold=0.9)
+    legs = [leg(2.0, 0.0, 0.6, k=0), leg(2.0, 3.0, 0.95, k=1), leg(4.0, 0.0, 0.6, k=2)]
+    people, confident = pair_legs_confident(legs, params, np.array([True, False, False]))
+    xy = [tuple(np.round(p.position[:2], 3)) for p in people]
+    assert xy == [(2.0, 0.0), (2.0, 3.0)]          # the one near a person and the strong one
+    assert confident == [False, True]
+    assert len(pair_legs(legs, params)) == 1         # without the memory only the strong one
+    pair, flags = pair_legs_confident([leg(1.0, 0.0, 0.6), leg(1.0, 0.3, 0.6)], params)
+    assert len(pair) == 1 and flags == [True]        # a pair is always confident

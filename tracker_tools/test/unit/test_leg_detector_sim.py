@@ -33,10 +33,12 @@ def found_rate(detector, world, robot_start, controller, duration, seeds):
     items = (item for seed in seeds for item in iter_sim_scans(
         SimRun(world, seed, "ld19", False, duration), scenario=scenario, controller=controller))
     for item in items:
+        if item.stamp <= 0.0:
+            detector.reset()      # a new recording (the memory of recent people starts empty)
         truth = item.legs[item.person_ids == 1].mean(axis=0)
         if item.scan.ranges.size != 450 or np.hypot(*truth) > SCORED_RANGE:
             continue
-        people = detector.detect(item.scan).people
+        people = detector.detect(item.scan, item.stamp).people
         found.append(any(np.hypot(*(p.position[:2] - truth)) <= FOUND_WITHIN for p in people))
     return float(np.mean(found)), len(found)
 

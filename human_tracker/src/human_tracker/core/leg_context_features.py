@@ -16,6 +16,13 @@ What differs is the neighbourhood, so the classifier also gets:
   away; a chair's legs come in fours).
 - ``clusters_within_radius``: how many other clusters have their centroid within
   :data:`NEIGHBOUR_RADIUS` of this one (a chair or table gives 3 or more, a person at most 1).
+- ``second_nearest_cluster_distance`` / ``third_nearest_cluster_distance``: the same distance to the
+  second and third nearest other clusters (capped like the nearest): a person's second neighbour is
+  usually beyond their own legs, a chair's or a table's is its next leg 0.4-0.8 m away. Added in
+  issue 10 with the two counts below: leave-one-recording-out real recall at 2 % FPR 0.67 -> 0.72.
+- ``clusters_within_wide_radius`` / ``clusters_within_room_radius``: other clusters within
+  :data:`WIDE_NEIGHBOUR_RADIUS` and :data:`ROOM_NEIGHBOUR_RADIUS` (furniture groups and cluttered
+  corners against a person standing in free space).
 
 All four are free of the scanner's angular resolution except that coarser scanners merge more
 close objects. Computed for all clusters of a scan at once.
@@ -34,6 +41,10 @@ CONTEXT_FEATURE_NAMES: Tuple[str, ...] = (
     "edge_jump_max",             # m, larger of the two
     "nearest_cluster_distance",  # m, centroid to the nearest other cluster's centroid (capped)
     "clusters_within_radius",    # 1, other clusters whose centroid is within NEIGHBOUR_RADIUS
+    "second_nearest_cluster_distance",  # m, to the second nearest other centroid (capped)
+    "third_nearest_cluster_distance",   # m, to the third nearest other centroid (capped)
+    "clusters_within_wide_radius",      # 1, other centroids within WIDE_NEIGHBOUR_RADIUS
+    "clusters_within_room_radius",      # 1, other centroids within ROOM_NEIGHBOUR_RADIUS
 )
 
 #: Largest |edge jump| reported (m); a neighbour beam without a return counts as this much behind.
@@ -42,6 +53,9 @@ EDGE_JUMP_CAP = 2.0
 NEIGHBOUR_DISTANCE_CAP = 3.0
 #: Radius (m) within which other clusters are counted (about the extent of a chair).
 NEIGHBOUR_RADIUS = 0.6
+#: Radii (m) of the two wider counts (a table with its chairs; a corner of the room).
+WIDE_NEIGHBOUR_RADIUS = 1.2
+ROOM_NEIGHBOUR_RADIUS = 2.0
 
 
 def _edge_jumps(clusters: ScanClusters, ranges: np.ndarray, range_min: float, range_max: float,
@@ -97,7 +111,11 @@ def context_features(clusters: ScanClusters, ranges: np.ndarray, range_min: floa
     centroids = clusters.centroids()
     d = np.linalg.norm(centroids[:, None, :] - centroids[None, :, :], axis=2)
     np.fill_diagonal(d, np.inf)
-    nearest = np.minimum(d.min(axis=1), NEIGHBOUR_DISTANCE_CAP) if k > 1 \
-        else np.full(k, NEIGHBOUR_DISTANCE_CAP)
-    within = np.count_nonzero(d <= NEIGHBOUR_RADIUS, axis=1).astype(float)
-    return np.column_stack((jumps.min(axis=1), jumps.max(axis=1), nearest, within))
+    # The three nearest other clusters (inf where the scan has fewer), capped.
+    nearest3 = np.sort(d, axis=1)[:, :3] if k > 1 else np.zeros((k, 0))
+    nearest3 = np.hstack((nearest3, np.full((k, 3 - nearest3.shape[1]), np.inf)))
+    nearest3 = np.minimum(nearest3, NEIGHBOUR_DISTANCE_CAP)
+    counts = [np.count_nonzero(d <= radius, axis=1).astype(float)
+              for radius in (NEIGHBOUR_RADIUS, WIDE_NEIGHBOUR_RADIUS, ROOM_NEIGHBOUR_RADIUS)]
+    return np.column_stack((jumps.min(axis=1), jumps.max(axis=1), nearest3[:, 0], counts[0],
+                            nearest3[:, 1], nearest3[:, 2], counts[1], counts[2]))

@@ -13,8 +13,9 @@ import numpy as np
 from human_tracker.core.leg_classifier import LegClassifier
 from human_tracker.core.leg_features import (FEATURE_NAMES, cluster_covariances, leg_centres,
                                              scan_features)
-from human_tracker.core.leg_pairing import Leg, pair_legs
+from human_tracker.core.leg_pairing import Leg, pair_legs_confident
 from human_tracker.core.leg_params import LegDetectorParams
+from human_tracker.core.recent_people import RecentPeople
 from human_tracker.core.scan import Scan
 from human_tracker.core.scan_clustering import (ScanClusters, cluster_scan, scan_geometry_problem,
                                                 valid_beam_mask)
@@ -71,6 +72,35 @@ class LegDetector:
         params.validate()
         self.params = params
         self.classifier = classifier
+        self.recent = RecentPeople(params.lone_leg_track_memory, params.lone_leg_track_radius)
+
+    def reset(self) -> None:
+        """Forget the recent people (a new recording or sensor)."""
+        self.recent.reset()
+
+    def people(self, legs: List[Leg], stamp: Optional[float] = None) -> List[Detection]:
+        """Stage 5: legs -> people (pairing), with the memory of recent confident people.
+
+        With a finite ``stamp`` (s) a lone leg below ``lone_leg_probability_threshold`` is reported
+        when it lies within ``lone_leg_track_radius`` of a person reported confidently (a pair, or a
+        lone leg at that threshold) in the last ``lone_leg_track_memory`` s, and this scan's
+        confident people are remembered. Without a stamp the detector is stateless (no such lone
+        legs, nothing remembered).
+        """
+        return self.people_with(legs, self.params, self.recent, stamp)
+
+    @staticmethod
+    def people_with(legs: List[Leg], params: LegDetectorParams, recent: Optional[RecentPeople],
+                    stamp: Optional[float]) -> List[Detection]:
+        """:meth:`people` with other parameters and memory (evaluation, model selection); ``recent``
+        None = stateless."""
+        if recent is None or stamp is None:
+            return pair_legs_confident(legs, params)[0]
+        near = recent.near(float(stamp), np.array([leg.position for leg in legs]).reshape(-1, 2))
+        people, confident = pair_legs_confident(legs, params, near)
+        recent.remember(float(stamp), np.array([d.position[:2] for d, c in zip(people, confident) if c])
+                        .reshape(-1, 2))
+        return people
 
     def cluster(self, scan: Scan) -> ScanClusters:
         """Stage 1: clusters of the valid beams (scan must be well formed, see :meth:`detect`)."""
@@ -110,13 +140,16 @@ class LegDetector:
         return [Leg(position=centres[i], covariance=covariances[i], probability=float(probabilities[k]),
                     cluster_index=int(k)) for i, k in enumerate(chosen)]
 
-    def detect(self, scan: Scan) -> LegDetectionResult:
+    def detect(self, scan: Scan, stamp: Optional[float] = None) -> LegDetectionResult:
         """Run the whole pipeline on one scan.
 
         Parameters
         ----------
         scan : Scan
             Scan in its own frame.
+        stamp : float, optional
+            s, the scan's time; enables the memory of recent people (see :meth:`people`). Scans of
+            one sensor in time order.
 
         Returns
         -------
@@ -133,5 +166,5 @@ class LegDetector:
         features = self.features(scan, clusters)
         probabilities = self.classify(features)
         legs = self.legs(clusters, probabilities)
-        return LegDetectionResult(people=pair_legs(legs, self.params), legs=legs, clusters=clusters,
+        return LegDetectionResult(people=self.people(legs, stamp), legs=legs, clusters=clusters,
                                   probabilities=probabilities, n_valid_beams=n_valid)

@@ -9,11 +9,13 @@ the leg, hence its extra position variance; it is reported only when its probabi
 ``lone_leg_probability_threshold``, which may be set stricter than a paired leg's: on real scans of
 furnished rooms a single leg-like cluster is more often a chair or table leg than two side by side
 are (the model card's "Thresholds" table shows what a stricter value costs in person recall).
+A lone leg below that strict threshold (but a leg) is still reported when ``near_recent`` says it
+lies near a person reported confidently a moment ago (:mod:`~human_tracker.core.recent_people`).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import List
+from typing import List, Optional, Tuple
 
 import numpy as np
 
@@ -44,7 +46,15 @@ class Leg:
     cluster_index: int
 
 
-def pair_legs(legs: List[Leg], params: LegDetectorParams) -> List[Detection]:
+def pair_legs(legs: List[Leg], params: LegDetectorParams,
+              near_recent: Optional[np.ndarray] = None) -> List[Detection]:
+    """Group legs into person detections (:func:`pair_legs_confident` without the confident flags)."""
+    return pair_legs_confident(legs, params, near_recent)[0]
+
+
+def pair_legs_confident(legs: List[Leg], params: LegDetectorParams,
+                        near_recent: Optional[np.ndarray] = None
+                        ) -> Tuple[List[Detection], List[bool]]:
     """Group legs into person detections.
 
     Parameters
@@ -55,15 +65,23 @@ def pair_legs(legs: List[Leg], params: LegDetectorParams) -> List[Detection]:
         Uses ``max_leg_pair_distance``, ``lone_leg_confidence_scale``, ``publish_lone_legs``,
         ``lone_leg_probability_threshold``,
         ``position_std_floor`` and ``lone_leg_position_std``.
+    near_recent : np.ndarray of bool, shape (len(legs),), optional
+        Which legs lie near a person reported confidently a moment ago; such a lone leg is reported
+        from ``leg_probability_threshold`` on instead of ``lone_leg_probability_threshold``.
+        None: no leg is.
 
     Returns
     -------
-    list of Detection
+    people : list of Detection
         Persons (z = 0) in the scan frame, ``SOURCE_LIDAR``; pairs first, closest pair first.
+    confident : list of bool
+        Per person: a pair, or a lone leg at or above ``lone_leg_probability_threshold`` (what may
+        refresh the detector's memory of recent people); False for a lone leg reported only
+        because of ``near_recent``.
     """
     n = len(legs)
     if n == 0:
-        return []
+        return [], []
     pos = np.array([leg.position for leg in legs], dtype=float)
     floor = params.position_std_floor ** 2 * np.eye(2)
     dist = np.linalg.norm(pos[:, None, :] - pos[None, :, :], axis=2)
@@ -84,15 +102,18 @@ def pair_legs(legs: List[Leg], params: LegDetectorParams) -> List[Detection]:
         conf = 1.0 - (1.0 - a.probability) * (1.0 - b.probability)
         mid = 0.5 * (a.position + b.position)
         people.append(Detection(np.array([mid[0], mid[1], 0.0]), cov, float(conf), SOURCE_LIDAR))
+    confident = [True] * len(people)
 
     if params.publish_lone_legs:
         lone_var = params.lone_leg_position_std ** 2 * np.eye(2)
         for i in np.flatnonzero(~used):
             leg = legs[i]
-            if leg.probability < params.lone_leg_probability_threshold:
+            strong = leg.probability >= params.lone_leg_probability_threshold
+            if not strong and not (near_recent is not None and bool(near_recent[i])):
                 continue
+            confident.append(bool(strong))
             people.append(Detection(np.array([leg.position[0], leg.position[1], 0.0]),
                                     leg.covariance + floor + lone_var,
                                     float(leg.probability * params.lone_leg_confidence_scale),
                                     SOURCE_LIDAR))
-    return people
+    return people, confident

@@ -33,6 +33,11 @@ class LegDetectorParams:
         m; standard deviation added isotropically to every detection's covariance.
     lone_leg_position_std : float
         m; extra isotropic standard deviation of a lone-leg person (the body centre is beside it).
+    lone_leg_track_memory : float
+        s; a lone leg below ``lone_leg_probability_threshold`` is reported when a confident person
+        (a pair, or a lone leg at that threshold) was reported near it this recently; 0 = never.
+    lone_leg_track_radius : float
+        m; how near "near" is for ``lone_leg_track_memory``.
     model_path : str
         ONNX leg classifier; empty means the package's ``models/leg_classifier.onnx``.
     inference_threads : int
@@ -42,13 +47,15 @@ class LegDetectorParams:
     cluster_distance: float = 0.13
     min_points_per_cluster: int = 3
     max_detect_distance: float = 8.0
-    leg_probability_threshold: float = 0.735
+    leg_probability_threshold: float = 0.433
     max_leg_pair_distance: float = 0.8
     lone_leg_confidence_scale: float = 0.5
     publish_lone_legs: bool = True
-    lone_leg_probability_threshold: float = 0.735
+    lone_leg_probability_threshold: float = 1.0
     position_std_floor: float = 0.05
     lone_leg_position_std: float = 0.15
+    lone_leg_track_memory: float = 2.0
+    lone_leg_track_radius: float = 0.5
     model_path: str = ""
     inference_threads: int = 1
 
@@ -77,6 +84,9 @@ class LegDetectorParams:
         positive("position_std_floor")
         require(math.isfinite(self.lone_leg_position_std) and self.lone_leg_position_std >= 0,
                 "lone_leg_position_std", f"must be a finite number >= 0, got {self.lone_leg_position_std}")
+        require(math.isfinite(self.lone_leg_track_memory) and self.lone_leg_track_memory >= 0,
+                "lone_leg_track_memory", f"must be a finite number >= 0 (s), got {self.lone_leg_track_memory}")
+        positive("lone_leg_track_radius")
         require(isinstance(self.model_path, str), "model_path",
                 f"must be a string (file path), got {self.model_path!r}")
         require(isinstance(self.inference_threads, int) and 1 <= self.inference_threads <= 16,

@@ -24,9 +24,9 @@ from human_tracker.core.cluster_metrics import binary_metrics
 from human_tracker.core.leg_bags import LabelledScan
 from human_tracker.core.leg_dataset import cluster_labels, is_held_out
 from human_tracker.core.leg_detector import LegDetector
-from human_tracker.core.leg_pairing import pair_legs
 from human_tracker.core.leg_params import LegDetectorParams
 from human_tracker.core.person_recall import people_found
+from human_tracker.core.recent_people import RecentPeople
 from human_tracker.core.scan_clustering import ScanClusters, cluster_scan
 
 #: m; a labelled person is found when a reported person is this close to its leg segment (issue 10).
@@ -115,13 +115,20 @@ def cluster_arrays(scans: Sequence[PreparedScan], probabilities: Sequence[np.nda
 
 
 def scan_people(scan: PreparedScan, probabilities: np.ndarray, detector: LegDetector,
-                params: Optional[LegDetectorParams] = None) -> np.ndarray:
+                params: Optional[LegDetectorParams] = None,
+                recent: Optional[RecentPeople] = None) -> np.ndarray:
     """Positions (P, 2) of the people the detector reports on ``scan`` given its cluster
-    probabilities (``params`` overrides the detector's pairing parameters)."""
+    probabilities (``params`` overrides the detector's pairing parameters; ``recent`` is the memory
+    of recent confident people of this recording, updated, None = stateless)."""
     params = detector.params if params is None else params
     legs = LegDetector.legs_at(scan.clusters, probabilities, params.leg_probability_threshold)
-    people = pair_legs(legs, params)
+    people = LegDetector.people_with(legs, params, recent, scan.item.stamp)
     return np.array([d.position[:2] for d in people], dtype=float).reshape(-1, 2)
+
+
+def recording_memory(params: LegDetectorParams) -> RecentPeople:
+    """A fresh memory of recent people with the detector's ``lone_leg_track_*`` parameters."""
+    return RecentPeople(params.lone_leg_track_memory, params.lone_leg_track_radius)
 
 
 @dataclass(frozen=True)
@@ -163,11 +170,18 @@ class PersonScores:
 def person_scores(scans: Sequence[PreparedScan], probabilities: Sequence[np.ndarray],
                   detector: LegDetector, params: Optional[LegDetectorParams] = None,
                   radius: float = PERSON_MATCH_RADIUS) -> PersonScores:
-    """Person recall, detections per positive scan and false people per empty-room scan."""
+    """Person recall, detections per positive scan and false people per empty-room scan.
+
+    ``scans`` in time order per recording: the detector's memory of recent people
+    (``lone_leg_track_memory``) runs over each recording's scans and starts empty at every recording.
+    """
     params = detector.params if params is None else params
     found = labelled = n_pos = dets = n_neg = false = 0
+    recent, sequence = recording_memory(params), None
     for scan, p in zip(scans, probabilities):
-        xy = scan_people(scan, p, detector, params)
+        if scan.item.sequence != sequence:
+            recent, sequence = recording_memory(params), scan.item.sequence
+        xy = scan_people(scan, p, detector, params, recent)
         if scan.is_negative:
             n_neg += 1
             false += xy.shape[0]

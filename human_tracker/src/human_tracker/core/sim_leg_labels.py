@@ -42,6 +42,8 @@ class SimScan:
         Owner of each leg.
     sequence : str
         Recording name (e.g. tracker_tools' ``SimRun.name``).
+    stamp : float
+        Simulation time of the scan (s); NaN when unknown.
     """
 
     scan: Scan
@@ -50,6 +52,7 @@ class SimScan:
     visible: np.ndarray
     person_ids: np.ndarray
     sequence: str
+    stamp: float = float("nan")
 
 
 def label_sim_clusters(item: SimScan, gap: float = LEG_DEFAULTS.cluster_distance,

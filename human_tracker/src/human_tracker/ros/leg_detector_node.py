@@ -99,7 +99,7 @@ class LegDetectorNode:
             rospy.logwarn(counted(message, n))
 
     def on_scan(self, msg: LaserScan) -> None:
-        result = self.detector.detect(scan_from_message(msg))
+        result = self.detector.detect(scan_from_message(msg), msg.header.stamp.to_sec())
         if result.problem is not None:
             self._warn("bad_scan", f"leg_detector: bad scan on {self.sub.name} "
                                    f"(frame '{msg.header.frame_id}'): {result.problem}; "

@@ -206,7 +206,7 @@ def make_leg_detector(config: Optional[Union[str, Path]] = None
 
     def detect(scan) -> Optional[DetectionBatch]:
         result = detector.detect(leg_scan(scan.ranges, scan.angle_min, scan.angle_increment,
-                                          scan.range_min, scan.range_max))
+                                          scan.range_min, scan.range_max), scan.stamp)
         if result.problem is not None:
             return None
         return DetectionBatch(scan.stamp, LASER_FRAME, SOURCE_LIDAR, list(result.people))

@@ -114,7 +114,7 @@ def iter_sim_scans(run: SimRun, stride: int = 1, scenario=None,
                         lidar.range_max)
         yield SimScan(scan, np.asarray(sample.legs, float).reshape(-1, 2),
                       np.asarray(sample.leg_radius, float), np.asarray(sample.visible, bool),
-                      np.asarray(sample.person_ids), run.name)
+                      np.asarray(sample.person_ids), run.name, float(sample.stamp))
 
 
 def build_sim_dataset(runs: Iterable[SimRun], held_out: bool, stride: int = 1,
