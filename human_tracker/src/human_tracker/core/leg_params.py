@@ -51,7 +51,7 @@ class LegDetectorParams:
     max_leg_pair_distance: float = 0.8
     lone_leg_confidence_scale: float = 0.5
     publish_lone_legs: bool = True
-    lone_leg_probability_threshold: float = 1.0
+    lone_leg_probability_threshold: float = 0.98
     position_std_floor: float = 0.05
     lone_leg_position_std: float = 0.15
     lone_leg_track_memory: float = 2.0
