@@ -40,21 +40,25 @@ void PredictedSocialCritic::prepare(const core::CriticContext& ctx)
     sl::PersonState now;
     if (core::predictAt(p.state, std::max(0.0, p.age), 0.0, params_.horizon, now))
     {
-      const double dx = now.x - ctx.goal.x, dy = now.y - ctx.goal.y;
-      const double d = std::hypot(dx, dy);
-      const double s = d > robot_radius_ ? robot_radius_ / d : 1.0;
-      if (d * d <= reach * reach)
-        floor = sl::personalSpaceCost(now, ps, ctx.goal.x + s * dx, ctx.goal.y + s * dy);
+      const double d_sq = (now.x - ctx.goal.x) * (now.x - ctx.goal.x) + (now.y - ctx.goal.y) * (now.y - ctx.goal.y);
+      if (d_sq <= reach * reach)
+        floor = costAtRobot(now, ctx.goal.x, ctx.goal.y, d_sq);
     }
     people_.push_back(Person{ p.state, std::max(0.0, p.age), reach * reach, floor });
   }
+}
+
+std::uint8_t PredictedSocialCritic::costAtRobot(const sl::PersonState& at, double x, double y, double d_sq) const
+{
+  const double d = std::sqrt(d_sq);
+  const double s = d > robot_radius_ ? robot_radius_ / d : 1.0;
+  return sl::personalSpaceCost(at, params_.personal_space, x + s * (at.x - x), y + s * (at.y - y));
 }
 
 core::CriticScore PredictedSocialCritic::score(const core::Trajectory& traj, const core::FootprintStats&) const
 {
   if (people_.empty())
     return core::CriticScore::value(0.0);
-  const sl::PersonalSpaceParams& ps = params_.personal_space;
   // Standing still (turning in place at most) cannot bring the robot's circumscribed circle closer to
   // anybody: it is never rejected, only scored, so stopping to let a person pass is always possible.
   const bool in_place = std::fabs(traj.v) < kInPlaceSpeed;
@@ -75,11 +79,8 @@ core::CriticScore PredictedSocialCritic::score(const core::Trajectory& traj, con
         return core::CriticScore::reject(kRejectReason, t);
       if (d_sq > p.reach_sq)
         continue;
-      // The point of the robot's circle nearest the person (d > robot radius here unless in place and
-      // touching: then the person's centre itself).
-      const double d = std::sqrt(d_sq);
-      const double s = d > robot_radius_ ? robot_radius_ / d : 1.0;
-      const std::uint8_t cost = sl::personalSpaceCost(at, ps, q.x + s * dx, q.y + s * dy);
+      // (d > robot radius here unless in place and touching)
+      const std::uint8_t cost = costAtRobot(at, q.x, q.y, d_sq);
       if (cost > p.floor)
         highest = std::max(highest, static_cast<std::uint8_t>(cost - p.floor));
     }

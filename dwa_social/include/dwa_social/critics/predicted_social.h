@@ -44,6 +44,10 @@ public:
   std::size_t activePeople() const { return people_.size(); }
 
 private:
+  //! The person's (at `at`) personal-space cost at the point of the robot's circle centred on (x, y)
+  //! nearest them (their centre itself when the circle covers it); d_sq = squared centre distance.
+  std::uint8_t costAtRobot(const social_layer::core::PersonState& at, double x, double y, double d_sq) const;
+
   struct Person
   {
     social_layer::core::PersonState state;  // at its stamp
