@@ -199,6 +199,14 @@ DWASocialPlannerROS:
   stall_min_scale: 0.125
   # m, > 0, default 0.5.
   stall_resume_distance: 0.5
+  # Its moving form: following a plan this long without the length left along the global plan falling
+  # stall_progress_distance below its last mark (the robot loops among walkers whose personal spaces
+  # sweep the room) also relaxes one step (x stall_relax_factor, same floor), again after each further
+  # stall_progress_time; each later stall_progress_distance of progress undoes one step. Multiplies with
+  # the standstill form; same exceptions. s, >= 0 (0 = off), default 8.0.
+  stall_progress_time: 8.0
+  # m, > 0, default 0.5.
+  stall_progress_distance: 0.5
 
 # --- global planner (A* over the global costmap) ---------------------------------------------------------
 global_planner:
@@ -255,6 +263,11 @@ global_costmap:
   social_layer:
     # human_tracker/People topic. default "people".
     people_topic: /people
+    # The global plan avoids standing people only: a walker's personal space is gone from where the
+    # A* put it before the next replan, so drawing walkers made the plan swing from side to side among
+    # them; the local planner predicts walkers (predicted_social). social_navigation.launch sets it again
+    # after loading config/social_layer.yaml into both costmaps.
+    draw_moving_people: false
   inflation_layer:
     # Inflate out to this distance from lethal cells. m, > 0, default 0.55.
     inflation_radius: 0.55

@@ -43,6 +43,16 @@ social_layer::core::Point2 pointAlong(const Path2& path, std::size_t from, doubl
   return path.back();
 }
 
+double lengthLeft(const Path2& path, std::size_t from, double x, double y, const social_layer::core::Point2& goal)
+{
+  if (path.empty() || from >= path.size())
+    return std::hypot(goal.x - x, goal.y - y);
+  double left = std::hypot(path[from].x - x, path[from].y - y);
+  for (std::size_t i = from; i + 1 < path.size(); ++i)
+    left += std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+  return left;
+}
+
 double distanceToPath(const Path2& path, double x, double y)
 {
   if (path.empty())

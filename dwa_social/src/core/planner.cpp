@@ -258,7 +258,15 @@ PlanResult Planner::computeVelocityCommands(const Pose2& robot, double v, double
     applySocialScale(stall_.scale());
   const PlanResult r = computeCommand(robot, v, w, grid);
   if (r.status != PlanStatus::kInvalidInput)
-    stall_.update(params_.control_period, r.status == PlanStatus::kFollowing, r.v, robot);
+  {
+    // progress is measured along the global plan (a loop among walkers does not shorten it; a way
+    // around a wall that first leads away from the goal is not a lack of progress)
+    const double left = params_.stall.progress_time > 0.0 ?
+                            lengthLeft(plan_, nearestVertex(plan_, robot.x, robot.y), robot.x, robot.y,
+                                       social_layer::core::Point2{ goal_.x, goal_.y }) :
+                            std::numeric_limits<double>::quiet_NaN();
+    stall_.update(params_.control_period, r.status == PlanStatus::kFollowing, r.v, robot, left);
+  }
   return r;
 }
 

@@ -94,6 +94,7 @@ const std::set<std::string>& plannerKeys()
       "yaw_goal_tolerance", "latch_xy_goal_tolerance", "rotate_gain", "clearance_max", "unknown_is_lethal",
       "prediction_horizon", "predicted_social_margin", "yield_distance",
       "jerk_lim_theta", "command_hysteresis", "evasion_look_ahead", "stall_time", "stall_relax_factor", "stall_min_scale", "stall_resume_distance",
+      "stall_progress_time", "stall_progress_distance",
       "evade_people", "critics"
     };
     for (const std::string& c : core::knownCritics())
@@ -165,6 +166,8 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   p.stall.relax_factor = sp::getDouble(nh, "stall_relax_factor", p.stall.relax_factor);
   p.stall.min_scale = sp::getDouble(nh, "stall_min_scale", p.stall.min_scale);
   p.stall.resume_distance = sp::getDouble(nh, "stall_resume_distance", p.stall.resume_distance);
+  p.stall.progress_time = sp::getDouble(nh, "stall_progress_time", p.stall.progress_time);
+  p.stall.progress_distance = sp::getDouble(nh, "stall_progress_distance", p.stall.progress_distance);
   auto& pr = p.prediction;
   pr.horizon = sp::getDouble(nh, "prediction_horizon", pr.horizon);
   pr.margin = sp::getDouble(nh, "predicted_social_margin", pr.margin);

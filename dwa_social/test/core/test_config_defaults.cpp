@@ -116,6 +116,8 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "stall_relax_factor", d.stall.relax_factor },
     { "stall_min_scale", d.stall.min_scale },
     { "stall_resume_distance", d.stall.resume_distance },
+    { "stall_progress_time", d.stall.progress_time },
+    { "stall_progress_distance", d.stall.progress_distance },
     { "evade_people", d.evade_people ? 1.0 : 0.0 },
   };
   // The critic list: today's objective in scoring order (the struct's default).

@@ -392,6 +392,7 @@ TEST(Scenario, StallRelaxationLetsTheRobotThroughTheGapBesideAStandingGroup)
   };
   dwa_social::core::PlannerParams off = World::plannerParams(), on = World::plannerParams();
   off.stall.stall_time = 0.0;
+  off.stall.progress_time = 0.0;  // its moving form would relax here too (standing still is no progress)
   World a(walls, true, 14.0), b(walls, true, 14.0);
   a.predictPeople(true);
   b.predictPeople(true);

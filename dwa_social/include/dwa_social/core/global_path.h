@@ -20,6 +20,10 @@ std::size_t nearestVertex(const Path2& path, double x, double y);
 //! shorter). @pre !path.empty()
 social_layer::core::Point2 pointAlong(const Path2& path, std::size_t from, double distance);
 
+//! Length (m) left to the goal from (x, y) along the path: to vertex `from`, then along the path
+//! to its end (the straight distance to `goal` for an empty path).
+double lengthLeft(const Path2& path, std::size_t from, double x, double y, const social_layer::core::Point2& goal);
+
 //! Distance (m) from (x, y) to the polyline (inf for an empty path).
 double distanceToPath(const Path2& path, double x, double y);
 

@@ -14,7 +14,17 @@
 // limits stay: lethal bodies, predicted_social's rejection of trajectories that come within a
 // person's body radius + margin, admissibility. A host may forbid relaxing (allowed(false)), e.g.
 // while a person stands on the goal.
+//
+// The same minimum has a moving form: among walkers whose personal spaces sweep the whole room (a
+// 1.2 m/s walker's egg reaches 6 m ahead) the robot keeps moving, always away from the nearest space,
+// and loops without getting closer to the goal (generated crowd_hall worlds: 22-35 m of path for a
+// 12 m route until the time limit). So, with `progress_time` > 0, following a plan for progress_time
+// without the goal distance (the host's measure, e.g. the length left along the global plan) falling
+// `progress_distance` below its last mark also relaxes the weights one step, again after each further
+// progress_time; every later progress_distance of progress undoes one step. Both forms multiply.
 #pragma once
+
+#include <limits>
 
 #include "dwa_social/core/trajectory.h"
 
@@ -29,6 +39,8 @@ struct StallRelaxationParams
   double min_scale = 0.125;  // lowest scale, (0, 1]
   double resume_distance = 0.5;  // m, travel from the relaxation's start that restores the weights, > 0
   double stall_speed = 0.05;  // m/s, |v| below this counts as standing still, > 0
+  double progress_time = 8.0;  // s, following this long without progress_distance of progress -> relax; 0 = off
+  double progress_distance = 0.5;  // m, the goal-distance decrease that counts as progress, > 0
   //! @throws std::invalid_argument naming the parameter (stall_time, stall_relax_factor, ...).
   void validate() const;
 };
@@ -40,8 +52,10 @@ public:
   void setParams(const StallRelaxationParams& params);
 
   //! One control cycle of `dt` s: `following` (a planned command, not waiting / rotating / failing),
-  //! the commanded v, the robot pose. Returns the scale for the social critics' weights.
-  double update(double dt, bool following, double v_cmd, const Pose2& robot);
+  //! the commanded v, the robot pose, and the robot's distance to the goal in m (NaN: unknown, no
+  //! progress bookkeeping this cycle). Returns the scale for the social critics' weights.
+  double update(double dt, bool following, double v_cmd, const Pose2& robot,
+                double goal_distance = std::numeric_limits<double>::quiet_NaN());
   //! Forbid (or allow again) relaxing; forbidding restores the weights at once.
   void allow(bool allowed);
   //! A new goal: weights restored, timer cleared.
@@ -49,11 +63,21 @@ public:
 
   double scale() const { return scale_; }
   bool relaxed() const { return scale_ < 1.0; }
+  //! Steps the no-progress form holds now (0 = none).
+  int progressSteps() const { return progress_steps_; }
 
 private:
   StallRelaxationParams params_;
+  void updateProgress(double dt, bool following, double goal_distance);
+  void recompute();
+
   double stalled_for_ = 0.0;  // s
-  double scale_ = 1.0;
+  double standstill_scale_ = 1.0;
+  int progress_steps_ = 0;
+  bool have_mark_ = false;
+  double mark_ = 0.0;  // m, goal distance at the last progress
+  double since_mark_ = 0.0;  // s following since then
+  double scale_ = 1.0;  // standstill_scale_ x relax_factor^progress_steps_, at least min_scale
   bool allowed_ = true;
   Pose2 anchor_;  // where the relaxation began
 };
