@@ -203,8 +203,10 @@ DWASocialPlannerROS:
   # stall_progress_distance below its last mark (the robot loops among walkers whose personal spaces
   # sweep the room) also relaxes one step (x stall_relax_factor, same floor), again after each further
   # stall_progress_time; each later stall_progress_distance of progress undoes one step. Multiplies with
-  # the standstill form; same exceptions. s, >= 0 (0 = off), default 8.0.
-  stall_progress_time: 8.0
+  # the standstill form; same exceptions. Off: 8 s gave 3/12 -> 6/12 on a crowd dev set but nothing on
+  # the held-out suite (crowd_hall 7/17 as before; dwa_social/README.md, session 6). s, >= 0 (0 = off),
+  # default 0.
+  stall_progress_time: 0.0
   # m, > 0, default 0.5.
   stall_progress_distance: 0.5
 
@@ -263,11 +265,6 @@ global_costmap:
   social_layer:
     # human_tracker/People topic. default "people".
     people_topic: /people
-    # The global plan avoids standing people only: a walker's personal space is gone from where the
-    # A* put it before the next replan, so drawing walkers made the plan swing from side to side among
-    # them; the local planner predicts walkers (predicted_social). social_navigation.launch sets it again
-    # after loading config/social_layer.yaml into both costmaps.
-    draw_moving_people: false
   inflation_layer:
     # Inflate out to this distance from lethal cells. m, > 0, default 0.55.
     inflation_radius: 0.55

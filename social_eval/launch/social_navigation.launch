@@ -18,9 +18,6 @@
   <!-- After the navigator's own YAML, so these win: the same personal-space model in both costmaps. -->
   <rosparam command="load" file="$(arg config_dir)/social_layer.yaml" ns="/navigator/global_costmap/social_layer"/>
   <rosparam command="load" file="$(arg config_dir)/social_layer.yaml" ns="/navigator/local_costmap/social_layer"/>
-  <!-- The global plan avoids standing people only (navigator.yaml, global_costmap/social_layer): walkers
-       are the local planner's, which predicts them. -->
-  <param name="/navigator/global_costmap/social_layer/draw_moving_people" value="false"/>
   <param name="/navigator/global_costmap/social_layer/enabled" value="$(arg social)"/>
   <param name="/navigator/local_costmap/social_layer/enabled" value="$(arg social)"/>
   <!-- The DWA's own people prediction: the ablation turns it off too (an unused topic), so social:=false

@@ -39,7 +39,7 @@ struct StallRelaxationParams
   double min_scale = 0.125;  // lowest scale, (0, 1]
   double resume_distance = 0.5;  // m, travel from the relaxation's start that restores the weights, > 0
   double stall_speed = 0.05;  // m/s, |v| below this counts as standing still, > 0
-  double progress_time = 8.0;  // s, following this long without progress_distance of progress -> relax; 0 = off
+  double progress_time = 0.0;  // s, following this long without progress_distance of progress -> relax; 0 = off
   double progress_distance = 0.5;  // m, the goal-distance decrease that counts as progress, > 0
   //! @throws std::invalid_argument naming the parameter (stall_time, stall_relax_factor, ...).
   void validate() const;
