@@ -9,6 +9,7 @@ the launch; a launch that outlives ``timeout`` wall seconds is stopped (SIGINT, 
 from __future__ import annotations
 
 import os
+import random
 import signal
 import socket
 import subprocess
@@ -71,16 +72,55 @@ _PORT_LOCK = threading.Lock()
 _PORTS_IN_USE: Set[int] = set()
 
 
-def free_port() -> int:
-    """A TCP port that was free a moment ago and that no running episode of this process holds."""
+#: Where episode masters listen: below the kernel's ephemeral range, from which every ROS node of every
+#: running episode takes its own XML-RPC and TCPROS ports (bind to port 0). A master port drawn from that
+#: range could be taken by another episode's node between the check and roslaunch's bind: the launch then
+#: failed ("Address already in use"), or reached the node's server instead of a master ("hasParam:
+#: unknown method name") - two lost episodes in a full suite and a failed smoke suite under load.
+MASTER_PORT_RANGE = (20000, 32000)
+
+
+def ephemeral_port_range(path: str = "/proc/sys/net/ipv4/ip_local_port_range") -> tuple:
+    """The kernel's ephemeral port range (low, high); Linux's default (32768, 60999) when unreadable."""
+    try:
+        with open(path, encoding="ascii") as stream:
+            low, high = (int(v) for v in stream.read().split()[:2])
+        return low, high
+    except (OSError, ValueError):
+        return 32768, 60999
+
+
+def master_port_candidates(ephemeral: tuple, wanted: tuple = MASTER_PORT_RANGE) -> range:
+    """Ports for episode masters: ``wanted`` minus the ephemeral range (if they overlap, the part below
+    it, else above it; the whole ``wanted`` range when the two do not meet)."""
+    lo, hi = wanted
+    e_lo, e_hi = ephemeral
+    if hi < e_lo or lo > e_hi:
+        return range(lo, hi + 1)
+    if lo < e_lo:
+        return range(lo, e_lo)
+    if hi > e_hi:
+        return range(e_hi + 1, hi + 1)
+    raise RuntimeError(f"the ephemeral port range {e_lo}-{e_hi} covers every episode master port {lo}-{hi}")
+
+
+def free_port(rng: Optional[random.Random] = None) -> int:
+    """A TCP port for an episode master: outside the ephemeral range (MASTER_PORT_RANGE), free a moment
+    ago (it binds) and held by no running episode of this process."""
+    rng = rng or random.Random()
+    candidates = master_port_candidates(ephemeral_port_range())
     with _PORT_LOCK:
-        for _ in range(100):
+        for _ in range(200):
+            port = rng.choice(candidates)
+            if port in _PORTS_IN_USE:
+                continue
             with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
-                sock.bind(("localhost", 0))
-                port = int(sock.getsockname()[1])
-            if port not in _PORTS_IN_USE:
-                _PORTS_IN_USE.add(port)
-                return port
+                try:
+                    sock.bind(("localhost", port))
+                except OSError:
+                    continue
+            _PORTS_IN_USE.add(port)
+            return port
     raise RuntimeError("no free TCP port for an episode master")
 
 
@@ -118,17 +158,42 @@ def _stop(process: subprocess.Popen) -> None:
             continue
 
 
-def run_episode(request: EpisodeRequest, extra_args: Optional[Dict[str, str]] = None) -> EpisodeRun:
-    """Run one episode and load its trace."""
+#: roslaunch log lines of a master that never came up on its port (the episode never started).
+MASTER_START_FAILURES = ("Unable to start XML-RPC server", "Address already in use",
+                         "unknown method name", "could not contact master")
+
+
+def master_failed_to_start(log_text: str) -> bool:
+    """Did the launch fail because its master could not start or was not a master (port taken)?"""
+    return any(marker in log_text for marker in MASTER_START_FAILURES)
+
+
+def run_episode(request: EpisodeRequest, extra_args: Optional[Dict[str, str]] = None,
+                attempts: int = 2) -> EpisodeRun:
+    """Run one episode and load its trace. A launch whose master could not start (its port taken in
+    the meantime) never simulated anything: it is started again on another port, up to ``attempts``
+    times in all; any other failure is returned as it is."""
     request.output.parent.mkdir(parents=True, exist_ok=True)
     request.log.parent.mkdir(parents=True, exist_ok=True)
-    if request.output.exists():
-        request.output.unlink()
-    port = free_port()
-    try:
-        return _run_on_port(request, port, extra_args)
-    finally:
-        release_port(port)
+    run = None
+    for attempt in range(max(1, attempts)):
+        if request.output.exists():
+            request.output.unlink()
+        port = free_port()
+        try:
+            run = _run_on_port(request, port, extra_args)
+        finally:
+            release_port(port)
+        if run.trace is not None or attempt + 1 >= attempts:
+            break
+        try:
+            text = request.log.read_text(encoding="utf-8", errors="replace")
+        except OSError:
+            break
+        if not master_failed_to_start(text):
+            break
+        request.log.rename(request.log.with_suffix(f".attempt{attempt + 1}.log"))
+    return run
 
 
 def _run_on_port(request: EpisodeRequest, port: int, extra_args: Optional[Dict[str, str]]) -> EpisodeRun:
