@@ -49,10 +49,8 @@ void StallRelaxation::reset()
 
 void StallRelaxation::recompute()
 {
-  double s = standstill_scale_;
-  for (int k = 0; k < progress_steps_; ++k)
-    s *= params_.relax_factor;
-  scale_ = std::max(params_.min_scale, std::min(1.0, s));
+  scale_ = std::max(params_.min_scale,
+                    std::min(1.0, standstill_scale_ * std::pow(params_.relax_factor, progress_steps_)));
 }
 
 void StallRelaxation::allow(bool allowed)

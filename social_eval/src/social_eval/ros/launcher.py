@@ -76,7 +76,7 @@ _PORTS_IN_USE: Set[int] = set()
 #: running episode takes its own XML-RPC and TCPROS ports (bind to port 0). A master port drawn from that
 #: range could be taken by another episode's node between the check and roslaunch's bind: the launch then
 #: failed ("Address already in use"), or reached the node's server instead of a master ("hasParam:
-#: unknown method name") - two lost episodes in a full suite and a failed smoke suite under load.
+#: unknown method name") - one lost episode of a held-out suite and a failed smoke suite, under load.
 MASTER_PORT_RANGE = (20000, 32000)
 
 
