@@ -119,6 +119,12 @@ DWASocialPlannerROS:
     scale: 8.0
     # Predicted social term normalised by max(largest among candidates, this). cost*s, >= 0, default 150.
     norm_floor: 150.0
+    # The egg's velocity_scale around each predicted position (sigma_h = max(velocity_scale * speed,
+    # sigma_min); sigma_s, sigma_r in proportion). The prediction already moves the walker along the
+    # rollout, so the paper's 2 s egg around every predicted position counted his future twice: a 1.2 m/s
+    # walker's egg reached 6 m ahead of where he would be. 0 = the social layer's velocity_scale. s,
+    # >= 0, default 1.0.
+    velocity_scale: 1.0
   smoothness:
     # eta: smoothness, the cost of reversing the turn direction: max(0, -w * sign(w_ref)) (rad/s), w_ref the
     # last commanded w with |w| >= 0.05 (kept through up to 10 commands nearer zero; 0 after that: no cost).

@@ -35,6 +35,8 @@ void PredictionParams::validate() const
   requireParam(norm_floor >= 0.0, "predicted_social_norm_floor", norm_floor, ">= 0 (cost*s)");
   requireParam(max_person_speed > 0.0 && std::isfinite(max_person_speed), "max_person_speed", max_person_speed,
                "> 0 (m/s)");
+  requireParam(velocity_scale >= 0.0 && std::isfinite(velocity_scale), "predicted_social/velocity_scale",
+               velocity_scale, ">= 0 (s; 0 = the social layer's)");
   try
   {
     personal_space.validate();

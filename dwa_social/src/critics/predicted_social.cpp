@@ -19,17 +19,18 @@ void PredictedSocialCritic::setParams(const core::PredictionParams& params)
 {
   params.validate();
   params_ = params;
+  space_ = params.predictedPersonalSpace();
 }
 
 void PredictedSocialCritic::prepare(const core::CriticContext& ctx)
 {
   people_.clear();
   robot_radius_ = ctx.view != nullptr ? ctx.view->footprint().circumscribed_radius : 0.0;
-  const double reject = params_.personal_space.body_radius + params_.margin + robot_radius_;
+  const double reject = space_.body_radius + params_.margin + robot_radius_;
   reject_sq_ = reject * reject;
   if (weight() == 0.0 || ctx.people == nullptr)
     return;
-  const sl::PersonalSpaceParams& ps = params_.personal_space;
+  const sl::PersonalSpaceParams& ps = space_;
   for (const core::PredictedPerson& p : *ctx.people)
   {
     if (!core::predictable(p, params_.horizon))
@@ -52,7 +53,7 @@ std::uint8_t PredictedSocialCritic::costAtRobot(const sl::PersonState& at, doubl
 {
   const double d = std::sqrt(d_sq);
   const double s = d > robot_radius_ ? robot_radius_ / d : 1.0;
-  return sl::personalSpaceCost(at, params_.personal_space, x + s * (at.x - x), y + s * (at.y - y));
+  return sl::personalSpaceCost(at, space_, x + s * (at.x - x), y + s * (at.y - y));
 }
 
 core::CriticScore PredictedSocialCritic::score(const core::Trajectory& traj, const core::FootprintStats&) const

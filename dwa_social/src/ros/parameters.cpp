@@ -133,6 +133,7 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   for (const CriticParam& c : criticParams())
     critic_keys[c.critic].insert(c.key);
   critic_keys["predicted_social"].insert("norm_floor");  // PredictionParams::norm_floor, read below
+  critic_keys["predicted_social"].insert("velocity_scale");  // PredictionParams::velocity_scale, read below
   for (const auto& entry : critic_keys)
     sp::checkKeys(ros::NodeHandle(nh, entry.first), entry.second, {});
   for (const CriticParam& c : criticParams())
@@ -172,6 +173,7 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   pr.horizon = sp::getDouble(nh, "prediction_horizon", pr.horizon);
   pr.margin = sp::getDouble(nh, "predicted_social_margin", pr.margin);
   pr.norm_floor = sp::getDouble(ros::NodeHandle(nh, "predicted_social"), "norm_floor", pr.norm_floor);
+  pr.velocity_scale = sp::getDouble(ros::NodeHandle(nh, "predicted_social"), "velocity_scale", pr.velocity_scale);
   p.control_period = control_period;
   try
   {

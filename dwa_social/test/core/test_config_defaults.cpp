@@ -103,6 +103,7 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "prediction_horizon", d.prediction.horizon },
     { "predicted_social_margin", d.prediction.margin },
     { "predicted_social/norm_floor", d.prediction.norm_floor },
+    { "predicted_social/velocity_scale", d.prediction.velocity_scale },
     { "smoothness/scale", d.weights.smoothness },
     { "passing/scale", d.weights.passing },
     { "passing/offset", d.passing_offset },

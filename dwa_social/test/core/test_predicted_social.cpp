@@ -32,6 +32,15 @@ Trajectory standing(double dt)
   return t;
 }
 
+// The prediction scoring the social layer's own egg (predicted_social/velocity_scale 0): the formula
+// tests below compute Kirby's egg with the layer's 2 s velocity_scale.
+core::PredictionParams paperEgg()
+{
+  core::PredictionParams p;
+  p.velocity_scale = 0.0;
+  return p;
+}
+
 struct Fixture : test::PeopleCriticFixture
 {
   Fixture() : PeopleCriticFixture(kRobotRadius) {}
@@ -47,12 +56,52 @@ TEST(PredictedSocial, PersonWalkingTowardThePoseCostsTheFormulaAtItsExtrapolated
   // raw = 233 * dt = 116.5 cost*s. (Unpredicted, the person would be 1.8 m away: round(252 exp(-1.8^2/8)) = 168.)
   Fixture f;
   f.people = { PredictedPerson{ sl::PersonState{ 2.0, 0.0, -1.0, 0.0 }, 0.5 } };
-  critics::PredictedSocialCritic critic(1.0, core::PredictionParams{});
+  critics::PredictedSocialCritic critic(1.0, paperEgg());
   critic.prepare(f.ctx);
   const core::CriticScore s = critic.score(standing(0.5), core::FootprintStats{});
   ASSERT_TRUE(s.ok);
   EXPECT_DOUBLE_EQ(std::round(252.0 * std::exp(-0.8 * 0.8 / 8.0)), 233.0);
   EXPECT_DOUBLE_EQ(s.raw, 233.0 * 0.5);
+}
+
+TEST(PredictedSocial, ItsOwnVelocityScaleShortensTheEggAtThePredictedPosition)
+{
+  // As above (person predicted at x = 1.0 facing the robot, d_front = 0.8 m), with
+  // predicted_social/velocity_scale 1 s: sigma_h = max(1 s * 1 m/s, 0.5) = 1 m, cost =
+  // round(252 exp(-0.8^2 / 2)) = round(182.98) = 183 (the paper's 2 s egg: 233). The reach shrinks
+  // with it: a pose at x = -1.9 (2.9 m from the predicted centre, 2.7 m from the robot circle's nearest
+  // point) costs round(252 exp(-2.7^2 / 8)) = 101 under the 2 s egg and nothing under the 1 s egg
+  // (cost 9.5 is reached 2.56 sigma = 2.56 m out, + 0.2 m robot radius < 2.9 m).
+  Fixture f;
+  f.people = { PredictedPerson{ sl::PersonState{ 2.0, 0.0, -1.0, 0.0 }, 0.5 } };
+  core::PredictionParams p;
+  p.velocity_scale = 1.0;
+  EXPECT_DOUBLE_EQ(p.predictedPersonalSpace().velocity_scale, 1.0);
+  EXPECT_DOUBLE_EQ(p.predictedPersonalSpace().side_ratio, p.personal_space.side_ratio);
+  critics::PredictedSocialCritic critic(1.0, p);
+  critic.prepare(f.ctx);
+  EXPECT_DOUBLE_EQ(std::round(252.0 * std::exp(-0.8 * 0.8 / 2.0)), 183.0);
+  EXPECT_DOUBLE_EQ(critic.score(standing(0.5), core::FootprintStats{}).raw, 183.0 * 0.5);
+  Trajectory far = standing(0.5);
+  for (Pose2& q : far.poses)
+    q.x = -1.9;
+  EXPECT_EQ(critic.score(far, core::FootprintStats{}).raw, 0.0);
+  critics::PredictedSocialCritic paper(1.0, paperEgg());
+  paper.prepare(f.ctx);
+  EXPECT_GT(paper.score(far, core::FootprintStats{}).raw, 0.0);
+  // 0 is the layer's own velocity_scale, the default 1 s; negative is refused naming the key.
+  EXPECT_DOUBLE_EQ(paperEgg().predictedPersonalSpace().velocity_scale, paperEgg().personal_space.velocity_scale);
+  EXPECT_DOUBLE_EQ(core::PredictionParams{}.predictedPersonalSpace().velocity_scale, 1.0);
+  p.velocity_scale = -1.0;
+  try
+  {
+    p.validate();
+    FAIL() << "negative velocity_scale accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("predicted_social/velocity_scale"), std::string::npos) << e.what();
+  }
 }
 
 TEST(PredictedSocial, PersonWalkingAwayBehindIsCostedWithTheRearSigma)
@@ -62,7 +111,7 @@ TEST(PredictedSocial, PersonWalkingAwayBehindIsCostedWithTheRearSigma)
   // cost = round(252 exp(-1.05^2 / 2)) = round(145.21) = 145; raw = 145 * 0.25.
   Fixture f;
   f.people = { PredictedPerson{ sl::PersonState{ 1.0, 0.0, 1.0, 0.0 }, 0.0 } };
-  critics::PredictedSocialCritic critic(1.0, core::PredictionParams{});
+  critics::PredictedSocialCritic critic(1.0, paperEgg());
   critic.prepare(f.ctx);
   EXPECT_DOUBLE_EQ(std::round(252.0 * std::exp(-1.05 * 1.05 / 2.0)), 145.0);
   EXPECT_DOUBLE_EQ(critic.score(standing(0.25), core::FootprintStats{}).raw, 145.0 * 0.25);
@@ -75,7 +124,7 @@ TEST(PredictedSocial, TheHighestPersonPerPoseCountsAndPosesAccumulateByDt)
   Fixture f;
   f.people = { PredictedPerson{ sl::PersonState{ 1.0, 0.0, 0.0, 0.0 }, 0.0 },
                PredictedPerson{ sl::PersonState{ 0.0, 0.6, 0.0, 0.0 }, 0.0 } };
-  critics::PredictedSocialCritic critic(1.0, core::PredictionParams{});
+  critics::PredictedSocialCritic critic(1.0, paperEgg());
   critic.prepare(f.ctx);
   Trajectory t = standing(0.1);
   t.poses.resize(4, Pose2{ 0, 0, 0 });
@@ -87,7 +136,7 @@ TEST(PredictedSocial, PosesPastThePredictionHorizonAreNotScored)
 {
   Fixture f;
   f.people = { PredictedPerson{ sl::PersonState{ 2.0, 0.0, -1.0, 0.0 }, 0.5 } };
-  core::PredictionParams p;
+  core::PredictionParams p = paperEgg();
   p.horizon = 0.9;  // age 0.5 + t 0.5 = 1.0 s > 0.9 s
   critics::PredictedSocialCritic critic(1.0, p);
   critic.prepare(f.ctx);
@@ -102,7 +151,7 @@ TEST(PredictedSocial, PersonBeyondItsPersonalSpaceReachCostsNothing)
 {
   Fixture f;
   f.people = { PredictedPerson{ sl::PersonState{ 0.0, 9.0, 0.0, 0.0 }, 0.0 } };
-  critics::PredictedSocialCritic critic(1.0, core::PredictionParams{});
+  critics::PredictedSocialCritic critic(1.0, paperEgg());
   critic.prepare(f.ctx);
   EXPECT_EQ(critic.activePeople(), 1u);
   EXPECT_EQ(critic.score(standing(0.5), core::FootprintStats{}).raw, 0.0);
@@ -138,7 +187,7 @@ TEST(PredictedSocial, StandingStillIsScoredButNeverRejected)
   // less, so it is only costed (the person's body, 254, at the robot's circle) and stays admissible.
   Fixture f;
   f.people = { PredictedPerson{ sl::PersonState{ 1.0, 0.0, -1.0, 0.0 }, 0.0 } };
-  critics::PredictedSocialCritic critic(1.0, core::PredictionParams{});
+  critics::PredictedSocialCritic critic(1.0, paperEgg());
   critic.prepare(f.ctx);
   Trajectory still = standing(0.5);
   still.v = 0.0;
@@ -227,7 +276,7 @@ TEST(PredictedSocial, TheCostAtTheGoalIsTheFloorOfEachPersonsCost)
 {
   test::PeopleCriticFixture f;
   f.people.push_back(core::PredictedPerson{ social_layer::core::PersonState{ 1.0, 0.0, 0.0, 0.0 }, 0.0 });
-  critics::PredictedSocialCritic critic(1.0, core::PredictionParams{});
+  critics::PredictedSocialCritic critic(1.0, paperEgg());
   core::Trajectory t;
   core::rollout(core::Pose2{ 0, 0, 0 }, 0.2, 0.0, core::RolloutParams{}, t);  // towards the person
   critic.prepare(f.ctx);

@@ -72,6 +72,20 @@ struct PredictionParams
   //! m/s, people faster than this are implausible and not predicted (the navigator uses the social layer's
   //! max_person_speed, which does not draw them either). > 0.
   double max_person_speed = 5.0;
+  //! s, the egg's velocity_scale at the predicted positions (sigma_h = max(velocity_scale * speed, sigma_min),
+  //! sigma_s and sigma_r in proportion): the walker's motion over the rollout is already in the prediction,
+  //! so the egg drawn around each predicted position need not stretch as far again. 0 = the social
+  //! layer's velocity_scale (the paper's egg, 2 s). >= 0, default 1.0 (crowd dev set, session 7).
+  double velocity_scale = 1.0;
+
+  //! The personal-space model the prediction scores: personal_space with velocity_scale applied.
+  social_layer::core::PersonalSpaceParams predictedPersonalSpace() const
+  {
+    social_layer::core::PersonalSpaceParams ps = personal_space;
+    if (velocity_scale > 0.0)
+      ps.velocity_scale = velocity_scale;
+    return ps;
+  }
 
   //! @throws std::invalid_argument naming the parameter.
   void validate() const;

@@ -2,7 +2,8 @@
 // person walking across the robot's path looks like a static egg. This critic advances every tracked
 // person to the time t of each rollout pose (constant velocity, from its stamp: age + t, at most
 // prediction_horizon) and evaluates the personal-space cost of the person there with the social
-// layer's own function (social_layer::core::personalSpaceCost, the very model the layer renders) at the
+// layer's own function (social_layer::core::personalSpaceCost, the very model the layer renders; its egg
+// shortened by predicted_social/velocity_scale when that is set) at the
 // point of the robot's circumscribed circle nearest to the person. Per pose the highest cost over the
 // people is taken (as the costmap combines people with max) and multiplied by dt; summed over the poses
 // (k >= 1, like the social critic) it is the raw value in cost*s, subtracted from G.
@@ -56,6 +57,7 @@ private:
     std::uint8_t floor;  // the person's cost at the goal now (see CostmapView::setSocialFloor), not scored
   };
   core::PredictionParams params_;
+  social_layer::core::PersonalSpaceParams space_;  // params_.predictedPersonalSpace()
   double robot_radius_ = 0.0;  // m, circumscribed radius of the footprint
   double reject_sq_ = 0.0;  // m^2, (body_radius + margin + robot radius)^2
   std::vector<Person> people_;
