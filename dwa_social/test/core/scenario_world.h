@@ -105,6 +105,16 @@ public:
 
   //! Also hand the people to the planner's prediction every step.
   void predictPeople(bool on) { predict_ = on; }
+  //! The social layers' draw_moving_people (false: standing people only, as the navigator's costmaps).
+  void drawMovingPeople(bool on)
+  {
+    for (const auto& social : social_)
+    {
+      sl::SocialLayerParams p = social->params();
+      p.draw_moving_people = on;
+      social->setParams(p);
+    }
+  }
   //! The global planner's parameters (default: GlobalPlannerParams{}, the shortcut path on).
   void setGlobalPlannerParams(const dwa_social::core::GlobalPlannerParams& p) { global_params_ = p; }
 

@@ -433,3 +433,44 @@ TEST(Scenario, EvasionGetsTheRobotOutOfTheWayOfAnInattentiveOvertaker)
   EXPECT_GT(evaded.min_box_distance, World::kRobotRadius);
   EXPECT_TRUE(evaded.reached);
 }
+
+// A walker approaches the robot's line from the side and crosses it 2 m behind the robot (open 10 m hall,
+// robot along y = 5 from x = 1 to 9 at up to 0.5 m/s; the walker walks -y along x = 5 at 1.2 m/s, on
+// the line at t = 12 s, when the robot is near x = 7). The paper's egg (sigma_h = 2 v = 2.4 m) drawn
+// where the walker is reaches 6 m ahead of him and covers the line in front of the robot long before he
+// gets there; scored again around every predicted position it reaches as far beyond. With walkers left
+// to the prediction (the navigator's costmaps draw standing people only) and the prediction's own 1 s
+// egg, the robot keeps going and passes ahead of him as the prediction says it can, keeping its
+// distance; with the walker's egg in the costmap and the 2 s egg in the prediction it gives way to a
+// person who was never in its way (21.1 s against 18.2 s; here either change alone is enough: 18.6 s
+// with the egg drawn and the 1 s prediction, 18.2 s with walkers undrawn and the 2 s prediction).
+TEST(Scenario, AWalkerWhoWillCrossBehindTheRobotDoesNotMakeItGiveWay)
+{
+  const auto walker = [](double t) {
+    return std::vector<sl::PersonState>{ sl::PersonState{ 5.0, 5.0 + 1.2 * (12.0 - t), 0.0, -1.2 } };
+  };
+  dwa_social::core::PlannerParams paper = World::plannerParams(), shipped = World::plannerParams();
+  paper.prediction.velocity_scale = 0.0;  // the social layer's own 2 s
+  World drawn({}, true, 10.0), predicted({}, true, 10.0);
+  drawn.predictPeople(true);
+  predicted.predictPeople(true);
+  predicted.drawMovingPeople(false);
+  const Outcome a = drawn.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, walker, paper);
+  const Outcome b = predicted.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, walker, shipped);
+  World empty({}, true, 10.0);
+  const Outcome free = empty.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, nullptr, shipped);
+  double path_a = 0.0, path_b = 0.0;
+  for (std::size_t i = 1; i < a.poses.size(); ++i)
+    path_a += std::hypot(a.poses[i].x - a.poses[i - 1].x, a.poses[i].y - a.poses[i - 1].y);
+  for (std::size_t i = 1; i < b.poses.size(); ++i)
+    path_b += std::hypot(b.poses[i].x - b.poses[i - 1].x, b.poses[i].y - b.poses[i - 1].y);
+  std::printf("walker crossing behind: drawn + 2 s egg %.1f s, %.1f m, min %.2f m | predicted only, 1 s egg %.1f s, "
+              "%.1f m, min %.2f m | nobody %.1f s\n",
+              a.time, path_a, a.min_person_distance, b.time, path_b, b.min_person_distance, free.time);
+  ASSERT_TRUE(free.reached);
+  ASSERT_TRUE(b.reached);
+  EXPECT_GT(b.min_person_distance, kClearanceNeeded);
+  EXPECT_LT(b.time, free.time + 1.0) << "the walker should cost the robot (almost) no time";
+  EXPECT_LT(path_b, 8.3);
+  EXPECT_LT(b.time + 2.0, a.time) << "scenario sanity: the walker's drawn egg should make the robot give way";
+}
