@@ -28,6 +28,8 @@
   <arg name="depth_topic" default="/camera/aligned_depth_to_color/image_raw" doc="depth aligned to colour"/>
   <arg name="camera_info_topic" default="/camera/color/camera_info" doc="colour camera_info"/>
   <arg name="social" default="true" doc="false: the social layer is disabled in both costmaps"/>
+  <arg name="draw_moving_people" default="false"
+       doc="true: the navigator's costmaps draw walkers' eggs too; false: standing people only, walkers left to the DWA's prediction"/>
   <arg name="rviz" default="false" doc="open rviz with config/sim_demo.rviz"/>
   <arg name="static_map_to_odom" default="true"
        doc="publish an identity map -> odom (no localisation); false when amcl or similar runs"/>
@@ -82,6 +84,7 @@
     <arg name="people_topic" value="/people"/>
     <arg name="scan_topic" value="$(arg scan_topic)"/>
     <arg name="markers" value="$(arg rviz)"/>
+    <arg name="draw_moving_people" value="$(arg draw_moving_people)"/>
     <arg name="machine" value="$(arg planning_machine)"/>
   </include>
   <!-- navigator.yaml's obstacle source reads /scan; follow the scan_topic arg. -->
