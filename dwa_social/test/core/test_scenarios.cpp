@@ -434,9 +434,9 @@ TEST(Scenario, EvasionGetsTheRobotOutOfTheWayOfAnInattentiveOvertaker)
   EXPECT_TRUE(evaded.reached);
 }
 
-// A walker approaches the robot's line from the side and crosses it 2 m behind the robot (open 10 m hall,
-// robot along y = 5 from x = 1 to 9 at up to 0.5 m/s; the walker walks -y along x = 5 at 1.2 m/s, on
-// the line at t = 12 s, when the robot is near x = 7). The paper's egg (sigma_h = 2 v = 2.4 m) drawn
+// Session 7's opt-in (not the default). A walker approaches the robot's line from the side and crosses it
+// 2 m behind the robot (open 10 m hall, robot along y = 5 from x = 1 to 9 at up to 0.5 m/s; the walker
+// walks -y along x = 5 at 1.2 m/s, on the line at t = 12 s, when the robot is near x = 7). The paper's egg (sigma_h = 2 v = 2.4 m) drawn
 // where the walker is reaches 6 m ahead of him and covers the line in front of the robot long before he
 // gets there; scored again around every predicted position it reaches as far beyond. With walkers left
 // to the prediction (the navigator's costmaps draw standing people only) and the prediction's own 1 s
@@ -449,16 +449,17 @@ TEST(Scenario, AWalkerWhoWillCrossBehindTheRobotDoesNotMakeItGiveWay)
   const auto walker = [](double t) {
     return std::vector<sl::PersonState>{ sl::PersonState{ 5.0, 5.0 + 1.2 * (12.0 - t), 0.0, -1.2 } };
   };
-  dwa_social::core::PlannerParams paper = World::plannerParams(), shipped = World::plannerParams();
-  paper.prediction.velocity_scale = 0.0;  // the social layer's own 2 s
+  dwa_social::core::PlannerParams paper = World::plannerParams(), opt_in = World::plannerParams();
+  paper.prediction.velocity_scale = 0.0;  // the social layer's own 2 s (the default)
+  opt_in.prediction.velocity_scale = 1.0;  // session 7's opt-in
   World drawn({}, true, 10.0), predicted({}, true, 10.0);
   drawn.predictPeople(true);
   predicted.predictPeople(true);
   predicted.drawMovingPeople(false);
   const Outcome a = drawn.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, walker, paper);
-  const Outcome b = predicted.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, walker, shipped);
+  const Outcome b = predicted.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, walker, opt_in);
   World empty({}, true, 10.0);
-  const Outcome free = empty.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, nullptr, shipped);
+  const Outcome free = empty.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, nullptr, opt_in);
   double path_a = 0.0, path_b = 0.0;
   for (std::size_t i = 1; i < a.poses.size(); ++i)
     path_a += std::hypot(a.poses[i].x - a.poses[i - 1].x, a.poses[i].y - a.poses[i - 1].y);
