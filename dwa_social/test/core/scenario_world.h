@@ -45,6 +45,15 @@ struct Outcome
   double min_person_distance = std::numeric_limits<double>::infinity();  // m, robot centre to a person
   std::vector<Pose2> poses;  // one per control step
   std::vector<std::vector<sl::PersonState>> people;  // people at each step
+
+  //! m, length of the driven path (sum of the steps between poses).
+  double pathLength() const
+  {
+    double length = 0.0;
+    for (std::size_t i = 1; i < poses.size(); ++i)
+      length += std::hypot(poses[i].x - poses[i - 1].x, poses[i].y - poses[i - 1].y);
+    return length;
+  }
 };
 
 class World

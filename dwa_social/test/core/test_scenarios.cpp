@@ -460,11 +460,7 @@ TEST(Scenario, AWalkerWhoWillCrossBehindTheRobotDoesNotMakeItGiveWay)
   const Outcome b = predicted.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, walker, opt_in);
   World empty({}, true, 10.0);
   const Outcome free = empty.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, nullptr, opt_in);
-  double path_a = 0.0, path_b = 0.0;
-  for (std::size_t i = 1; i < a.poses.size(); ++i)
-    path_a += std::hypot(a.poses[i].x - a.poses[i - 1].x, a.poses[i].y - a.poses[i - 1].y);
-  for (std::size_t i = 1; i < b.poses.size(); ++i)
-    path_b += std::hypot(b.poses[i].x - b.poses[i - 1].x, b.poses[i].y - b.poses[i - 1].y);
+  const double path_a = a.pathLength(), path_b = b.pathLength();
   std::printf("walker crossing behind: drawn + 2 s egg %.1f s, %.1f m, min %.2f m | predicted only, 1 s egg %.1f s, "
               "%.1f m, min %.2f m | nobody %.1f s\n",
               a.time, path_a, a.min_person_distance, b.time, path_b, b.min_person_distance, free.time);
