@@ -47,6 +47,13 @@ blocked_goal_radius: 0.8
 # How long the robot waits while people block the goal or the route before the goal is aborted. s, > 0,
 # default 60.
 people_blocked_patience: 60.0
+# Making room: after this long of such a wait (and again this long after each make-room drive), with a
+# tracked person nearer than make_room_distance, the robot drives to a point farther from everybody and
+# waits there (a walker who waits for the robot to leave his way, the robot waiting for him: both would
+# stand until people_blocked_patience). s, >= 0 (0 = never), default 3.0.
+make_room_after: 3.0
+# Making room drives until the nearest person is this far (centre to centre). m, > 0, default 2.5.
+make_room_distance: 2.5
 
 # --- DWA local planner (same keys as the nav_core plugin dwa_social/DWASocialPlannerROS) -------------
 DWASocialPlannerROS:

@@ -12,6 +12,7 @@ void SupervisorParams::validate() const
   requireParam(controller_patience > 0.0, "controller_patience", controller_patience, "> 0 (s)");
   requireParam(planner_patience > 0.0, "planner_patience", planner_patience, "> 0 (s)");
   requireParam(people_blocked_patience > 0.0, "people_blocked_patience", people_blocked_patience, "> 0 (s)");
+  make_room.validate();
 }
 
 const char* toString(GoalState state)
@@ -43,8 +44,21 @@ void NavigationSupervisor::start(double now)
   reason_.clear();
   first_cycle_ = true;
   waiting_for_people_ = false;
+  making_room_ = false;
   last_plan_ok_ = now;
   last_valid_cmd_ = now;
+}
+
+void NavigationSupervisor::beginMakingRoom(double now)
+{
+  making_room_ = true;
+  make_room_since_ = now;
+}
+
+void NavigationSupervisor::makeRoomUnavailable(double now)
+{
+  making_room_ = false;
+  make_room_mark_ = now;
 }
 
 void NavigationSupervisor::preempt()
@@ -75,6 +89,7 @@ PlanDecision NavigationSupervisor::onPlanAttempt(double now, bool planned, bool 
   {
     last_plan_ok_ = now;
     waiting_for_people_ = false;
+    making_room_ = false;  // the goal is reachable again: follow its plan
     d.outcome = PlanDecision::Outcome::kPlanned;
     return d;
   }
@@ -87,8 +102,10 @@ PlanDecision NavigationSupervisor::onPlanAttempt(double now, bool planned, bool 
     {
       d.wait_began = true;
       people_wait_since_ = now;
+      make_room_mark_ = now;
     }
     waiting_for_people_ = true;
+    d.make_room = !making_room_ && params_.make_room.enabled() && now - make_room_mark_ >= params_.make_room.after;
     // planner_patience for a plain failure starts only when the wait for people ends (the person who
     // left may still be in the global costmap for a moment).
     last_plan_ok_ = now;
@@ -102,6 +119,7 @@ PlanDecision NavigationSupervisor::onPlanAttempt(double now, bool planned, bool 
   {
     d.outcome = PlanDecision::Outcome::kFailed;
     waiting_for_people_ = false;
+    making_room_ = false;
     if (now - last_plan_ok_ > params_.planner_patience)
     {
       d.abort = true;
@@ -122,6 +140,34 @@ CycleDecision NavigationSupervisor::onCycle(double now, const std::string& stale
   {
     d.note = CycleDecision::Note::kWatchdog;
     r.reason = stale;  // status kInvalidInput: no valid command
+  }
+  else if (making_room_)
+  {
+    // Driving to the make-room point: the planner runs towards it; its end (or trouble) means wait again.
+    r = now - make_room_since_ > kMakeRoomTimeout ? PlanResult() : control();
+    first_cycle_ = false;
+    if (r.status == PlanStatus::kFollowing || r.status == PlanStatus::kRotatingToGoal ||
+        r.status == PlanStatus::kWaitingForPeople)
+    {
+      d.command = r.status == PlanStatus::kWaitingForPeople ? CycleDecision::Command::kZero
+                                                            : CycleDecision::Command::kDrive;
+      d.planned_command = true;
+    }
+    else
+    {
+      const std::string why = r.status == PlanStatus::kGoalReached ?
+                                  "made room" :
+                                  (now - make_room_since_ > kMakeRoomTimeout ?
+                                       "made room for kMakeRoomTimeout" :
+                                       "cannot make room further (" + r.reason + ")");
+      making_room_ = false;
+      make_room_mark_ = now;
+      r = PlanResult();
+      r.status = PlanStatus::kWaitingForPeople;
+      r.reason = why + "; waiting for people";
+      d.note = CycleDecision::Note::kMadeRoom;
+    }
+    last_valid_cmd_ = now;
   }
   else if (!have_plan)
   {

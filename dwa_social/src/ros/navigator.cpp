@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
@@ -14,6 +15,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "dwa_social/core/goal_blockage.h"
+#include "dwa_social/core/make_room.h"
 #include "dwa_social/ros/visualization.h"
 #include "social_layer/core/inflation_layer.h"
 #include "social_layer/ros/people_conversion.h"
@@ -58,6 +60,8 @@ Navigator::Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
   supervisor.planner_patience = params_.planner_patience;
   supervisor.controller_patience = params_.controller_patience;
   supervisor.people_blocked_patience = params_.people_blocked_patience;
+  supervisor.make_room.after = params_.make_room_after;
+  supervisor.make_room.distance = params_.make_room_distance;
   supervisor_ = std::make_unique<core::NavigationSupervisor>(supervisor);
   const double period = 1.0 / params_.controller_frequency;
   core::PlannerParams planner_params = ros_glue::loadPlannerParams(ros::NodeHandle(pnh_, "DWASocialPlannerROS"), period);
@@ -292,6 +296,34 @@ bool Navigator::routeBlockedByPeople(std::string& who)
   return true;
 }
 
+void Navigator::startMakingRoom(const ros::Time& now)
+{
+  geometry_msgs::PoseStamped robot;
+  std::string why = "no robot pose in the local costmap frame";
+  std::optional<core::Pose2> target;
+  if (local_costmap_->getRobotPose(robot))
+  {
+    const core::MakeRoomParams p{ params_.make_room_after, params_.make_room_distance };
+    std::lock_guard<std::mutex> lock(local_costmap_->mutex());
+    target = core::makeRoomTarget(ros_glue::toPose2(robot.pose), peopleAt(now),
+                                  local_costmap_->layeredCostmap().costmap().view(), p, &why);
+  }
+  if (!target)
+  {
+    ROS_INFO_THROTTLE(5.0, "navigator: waited %.1f s for people; not making room: %s", params_.make_room_after,
+                      why.c_str());
+    supervisor_->makeRoomUnavailable(now.toSec());
+    return;
+  }
+  make_room_goal_ = *target;
+  make_room_path_ = { { robot.pose.position.x, robot.pose.position.y }, { target->x, target->y } };
+  ROS_INFO("navigator: waited %.1f s for people without a global plan; making room: driving %.2f m to "
+           "(%.2f, %.2f) in '%s' (make_room_distance %.1f m)",
+           params_.make_room_after, std::hypot(target->x - robot.pose.position.x, target->y - robot.pose.position.y),
+           target->x, target->y, local_costmap_->globalFrame().c_str(), params_.make_room_distance);
+  supervisor_->beginMakingRoom(now.toSec());
+}
+
 bool Navigator::globalPlanBlocked()
 {
   geometry_msgs::PoseStamped robot;
@@ -358,10 +390,20 @@ core::PlanResult Navigator::controlOnce(bool first_cycle)
   const std::string& local_frame = local_costmap_->globalFrame();
   core::Path2 local_path;
   core::Pose2 goal_local;
-  if (!ros_glue::planInFrame(tf_, local_frame, global_costmap_->globalFrame(), global_path_,
-                             ros_glue::toPose2(goal_global_.pose), ros::Duration(0.0), local_path, goal_local,
-                             result.reason))
+  const bool making_room = supervisor_->makingRoom();
+  if (making_room)
+  {
+    local_path = make_room_path_;  // already in the local frame
+    goal_local = make_room_goal_;
+  }
+  else if (!ros_glue::planInFrame(tf_, local_frame, global_costmap_->globalFrame(), global_path_,
+                                  ros_glue::toPose2(goal_global_.pose), ros::Duration(0.0), local_path, goal_local,
+                                  result.reason))
     return result;
+  // A switch between the goal and a make-room point is a new goal for the planner.
+  if (making_room != controlled_make_room_)
+    first_cycle = true;
+  controlled_make_room_ = making_room;
   double v, w;
   {
     std::lock_guard<std::mutex> lock(state_mutex_);
@@ -371,9 +413,10 @@ core::PlanResult Navigator::controlOnce(bool first_cycle)
   const std::vector<core::PredictedPerson> people = peopleAt(ros::Time::now());
   std::lock_guard<std::mutex> planner_lock(planner_mutex_);
   const core::PeopleInput people_in = planner_->setPeople(people);
-  // No relaxing of personal spaces to reach a goal a person stands on: that is a wait, not a stall.
-  planner_->allowStallRelaxation(params_.blocked_goal_radius <= 0.0 ||
-                                 core::personOnGoal(goal_local, people, params_.blocked_goal_radius) < 0);
+  // No relaxing of personal spaces to reach a goal a person stands on (that is a wait, not a stall),
+  // nor to make room for a person.
+  planner_->allowStallRelaxation(!making_room && (params_.blocked_goal_radius <= 0.0 ||
+                                                  core::personOnGoal(goal_local, people, params_.blocked_goal_radius) < 0));
   if (people_in.skipped_non_finite > 0)
     ROS_WARN_THROTTLE(2.0, "navigator: %zu people with non-finite position or velocity not predicted",
                       people_in.skipped_non_finite);
@@ -467,6 +510,8 @@ void Navigator::execute(const move_base_msgs::MoveBaseGoalConstPtr& goal_msg)
             ROS_INFO("navigator: no global plan (%s) with %s; waiting (up to people_blocked_patience %.0f s)",
                      reason.c_str(), who.c_str(), params_.people_blocked_patience);
           global_path_.clear();
+          if (d.make_room)
+            startMakingRoom(now);
           break;
         case core::PlanDecision::Outcome::kFailed:
           ROS_WARN_THROTTLE(1.0, "navigator: global planning failed: %s", reason.c_str());
@@ -499,6 +544,9 @@ void Navigator::execute(const move_base_msgs::MoveBaseGoalConstPtr& goal_msg)
         break;
       case core::CycleDecision::Note::kWaitingForPeople:
         ROS_INFO_THROTTLE(2.0, "navigator: %s", c.result.reason.c_str());
+        break;
+      case core::CycleDecision::Note::kMadeRoom:
+        ROS_INFO("navigator: %s", c.result.reason.c_str());
         break;
       case core::CycleDecision::Note::kZeroCommand:
         ROS_WARN_THROTTLE(1.0, "navigator: zero command: %s", c.result.reason.c_str());

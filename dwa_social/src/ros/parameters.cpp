@@ -1,5 +1,7 @@
 #include "dwa_social/ros/parameters.h"
 
+#include "dwa_social/core/make_room.h"
+
 #include <cmath>
 #include <map>
 #include <vector>
@@ -222,6 +224,7 @@ void NavigatorParams::validate() const
   core::ReplanPolicy{ replan_hysteresis }.validate();
   requireParam(blocked_goal_radius >= 0.0, "blocked_goal_radius", blocked_goal_radius, ">= 0 (m)");
   requireParam(people_blocked_patience > 0.0, "people_blocked_patience", people_blocked_patience, "> 0 (s)");
+  core::MakeRoomParams{ make_room_after, make_room_distance }.validate();
   if (people_topic.empty())
     throw std::invalid_argument("parameter 'people_topic' must not be empty");
 }
@@ -232,7 +235,7 @@ NavigatorParams loadNavigatorParams(const ros::NodeHandle& nh)
                 { "controller_frequency", "planner_frequency", "odom_timeout", "scan_timeout", "costmap_timeout",
                   "controller_patience", "planner_patience", "publish_candidates", "global_costmap", "local_costmap",
                   "DWASocialPlannerROS", "global_planner", "people_topic", "people_timeout", "people_watchdog_timeout", "replan_hysteresis",
-                  "blocked_goal_radius", "people_blocked_patience" },
+                  "blocked_goal_radius", "people_blocked_patience", "make_room_after", "make_room_distance" },
                 {});
   NavigatorParams p;
   p.controller_frequency = sp::getDouble(nh, "controller_frequency", p.controller_frequency);
@@ -249,6 +252,8 @@ NavigatorParams loadNavigatorParams(const ros::NodeHandle& nh)
   p.replan_hysteresis = sp::getDouble(nh, "replan_hysteresis", p.replan_hysteresis);
   p.blocked_goal_radius = sp::getDouble(nh, "blocked_goal_radius", p.blocked_goal_radius);
   p.people_blocked_patience = sp::getDouble(nh, "people_blocked_patience", p.people_blocked_patience);
+  p.make_room_after = sp::getDouble(nh, "make_room_after", p.make_room_after);
+  p.make_room_distance = sp::getDouble(nh, "make_room_distance", p.make_room_distance);
   try
   {
     p.validate();

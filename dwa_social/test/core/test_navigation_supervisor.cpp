@@ -308,6 +308,108 @@ WatchdogInputs fresh(double now)
 }
 }  // namespace
 
+TEST(NavigationSupervisor, MakesRoomAfterMakeRoomAfterSecondsOfWaitingThenWaitsAgain)
+{
+  SupervisorParams p = params();
+  p.make_room.after = 3.0;
+  NavigationSupervisor s(p);
+  s.start(0.0);
+  EXPECT_FALSE(s.onPlanAttempt(1.0, false, true, "1 person tracked", "no path").make_room);  // the wait begins
+  EXPECT_FALSE(s.onPlanAttempt(3.9, false, true, "1 person tracked", "no path").make_room);
+  PlanDecision d = s.onPlanAttempt(4.0, false, true, "1 person tracked", "no path");
+  EXPECT_EQ(d.outcome, PlanDecision::Outcome::kWaitingForPeople);
+  EXPECT_TRUE(d.make_room);
+  s.beginMakingRoom(4.0);
+  EXPECT_TRUE(s.makingRoom());
+  EXPECT_TRUE(s.waitingForPeople());
+  // Making room: the planner drives to the point although there is no global plan.
+  CycleDecision c = s.onCycle(4.1, "", false, returns(result(PlanStatus::kFollowing, 0.3, 0.2)));
+  EXPECT_EQ(c.command, CycleDecision::Command::kDrive);
+  EXPECT_TRUE(c.planned_command);
+  EXPECT_DOUBLE_EQ(c.result.v, 0.3);
+  EXPECT_FALSE(s.onPlanAttempt(5.0, false, true, "1 person tracked", "no path").make_room);  // once at a time
+  // Reaching the point is no success of the goal: the robot stands and waits again.
+  c = s.onCycle(6.0, "", false, returns(result(PlanStatus::kGoalReached)));
+  EXPECT_EQ(c.state, GoalState::kActive);
+  EXPECT_EQ(c.command, CycleDecision::Command::kZero);
+  EXPECT_EQ(c.note, CycleDecision::Note::kMadeRoom);
+  EXPECT_EQ(c.result.status, PlanStatus::kWaitingForPeople);
+  EXPECT_EQ(c.result.reason, "made room; waiting for people");
+  EXPECT_FALSE(s.makingRoom());
+  c = s.onCycle(6.1, "", false, mustNotRun());  // standing, a valid command
+  EXPECT_EQ(c.result.status, PlanStatus::kWaitingForPeople);
+  // Still blocked make_room_after s after the drive ended: room again.
+  EXPECT_FALSE(s.onPlanAttempt(8.9, false, true, "1 person tracked", "no path").make_room);
+  EXPECT_TRUE(s.onPlanAttempt(9.0, false, true, "1 person tracked", "no path").make_room);
+  // people_blocked_patience still counts from the start of the wait (1.0 s + 20 s).
+  EXPECT_TRUE(s.onPlanAttempt(21.1, false, true, "1 person tracked", "no path").abort);
+}
+
+TEST(NavigationSupervisor, AGlobalPlanEndsMakingRoom)
+{
+  NavigationSupervisor s(params());
+  s.start(0.0);
+  s.onPlanAttempt(0.0, false, true, "p", "no path");
+  ASSERT_TRUE(s.onPlanAttempt(3.0, false, true, "p", "no path").make_room);
+  s.beginMakingRoom(3.0);
+  EXPECT_EQ(s.onPlanAttempt(4.0, true, false, "", "").outcome, PlanDecision::Outcome::kPlanned);
+  EXPECT_FALSE(s.makingRoom());
+  EXPECT_FALSE(s.waitingForPeople());
+  // The next cycle follows the goal's plan (have_plan): a goal reached now is the goal's.
+  EXPECT_EQ(s.onCycle(4.1, "", true, returns(result(PlanStatus::kGoalReached))).state, GoalState::kSucceeded);
+}
+
+TEST(NavigationSupervisor, MakingRoomEndsWhenNothingIsDrivableOrAfterItsTimeout)
+{
+  NavigationSupervisor s(params());
+  s.start(0.0);
+  s.onPlanAttempt(0.0, false, true, "p", "no path");
+  s.onPlanAttempt(3.0, false, true, "p", "no path");
+  s.beginMakingRoom(3.0);
+  CycleDecision c = s.onCycle(3.1, "", false, returns(result(PlanStatus::kNoAdmissibleTrajectory, 0, 0, "all refused")));
+  EXPECT_EQ(c.note, CycleDecision::Note::kMadeRoom);
+  EXPECT_EQ(c.result.reason, "cannot make room further (all refused); waiting for people");
+  EXPECT_EQ(c.state, GoalState::kActive);  // a wait, not a controller_patience failure
+  EXPECT_FALSE(s.makingRoom());
+  ASSERT_TRUE(s.onPlanAttempt(6.2, false, true, "p", "no path").make_room);
+  s.beginMakingRoom(6.2);
+  s.onCycle(10.0, "", false, returns(result(PlanStatus::kFollowing, 0.1, 0.0)));
+  c = s.onCycle(6.2 + NavigationSupervisor::kMakeRoomTimeout + 0.1, "", false, mustNotRun());
+  EXPECT_EQ(c.result.reason, "made room for kMakeRoomTimeout; waiting for people");
+  EXPECT_EQ(c.command, CycleDecision::Command::kZero);
+  // A stale input stops a make-room drive like any other.
+  ASSERT_TRUE(s.onPlanAttempt(19.5, false, true, "p", "no path").make_room);
+  s.beginMakingRoom(19.5);
+  c = s.onCycle(19.6, "odom is 0.8 s old", false, mustNotRun());
+  EXPECT_EQ(c.note, CycleDecision::Note::kWatchdog);
+  EXPECT_EQ(c.command, CycleDecision::Command::kZero);
+}
+
+TEST(NavigationSupervisor, NoRoomFoundOrMakeRoomAfterZero)
+{
+  NavigationSupervisor s(params());
+  s.start(0.0);
+  s.onPlanAttempt(0.0, false, true, "p", "no path");
+  ASSERT_TRUE(s.onPlanAttempt(3.0, false, true, "p", "no path").make_room);
+  s.makeRoomUnavailable(3.0);  // nobody near enough / no free direction: look again in 3 s
+  EXPECT_FALSE(s.makingRoom());
+  EXPECT_FALSE(s.onPlanAttempt(4.0, false, true, "p", "no path").make_room);
+  EXPECT_TRUE(s.onPlanAttempt(6.0, false, true, "p", "no path").make_room);
+  // A plain planning failure (nobody tracked) ends the wait and any making room.
+  s.beginMakingRoom(6.0);
+  EXPECT_EQ(s.onPlanAttempt(6.5, false, false, "", "no path").outcome, PlanDecision::Outcome::kFailed);
+  EXPECT_FALSE(s.makingRoom());
+
+  SupervisorParams off = params();
+  off.make_room.after = 0.0;
+  NavigationSupervisor never(off);
+  never.start(0.0);
+  for (double t = 0.0; t < 19.0; t += 1.0)
+    EXPECT_FALSE(never.onPlanAttempt(t, false, true, "p", "no path").make_room);
+  off.make_room.distance = -1.0;
+  EXPECT_THROW(NavigationSupervisor{ off }, std::invalid_argument);
+}
+
 TEST(InputWatchdog, FreshInputsAllowDriving)
 {
   EXPECT_EQ(staleInputReason(WatchdogParams{}, fresh(100.0), 100.0), "");

@@ -2,10 +2,12 @@
 // global plan means (people block the goal or the route: wait up to people_blocked_patience; otherwise
 // retry up to planner_patience), what each control cycle commands (watchdog stop, no plan yet, the
 // planner's result) and when the goal ends (reached, controller_patience without a valid command,
-// preempted, refused). Times are seconds of one clock (ROS time in the navigator). The glue asks, does
+// preempted, refused), and when to make room for a person who waits for the robot in turn (make_room.h:
+// after make_room_after s of waiting the glue drives to a point make_room picks, then waits there). Times
+// are seconds of one clock (ROS time in the navigator). The glue asks, does
 // the I/O (TF, costmaps, planners, publishing, the action server) and reports back; every decision is here.
 //
-//   kIdle --start--> kActive --goal reached--> kSucceeded
+//   kIdle --start--> kActive --goal reached--> kSucceeded      (kActive: following, waiting or making room)
 //                      |  \--patience / refused--> kAborted
 //                      \--cancel--> kPreempted          (start() again from any state: a new goal)
 #pragma once
@@ -13,6 +15,7 @@
 #include <functional>
 #include <string>
 
+#include "dwa_social/core/make_room.h"
 #include "dwa_social/core/planner.h"
 
 namespace dwa_social
@@ -25,6 +28,7 @@ struct SupervisorParams
   double planner_patience = 5.0;  // s without a global plan (nobody blocking) before aborting, > 0
   double controller_patience = 5.0;  // s without a valid command before aborting, > 0
   double people_blocked_patience = 60.0;  // s of waiting while people block the goal / route, > 0
+  MakeRoomParams make_room;  // make_room_after (when), make_room_distance (where: make_room.h)
   //! @throws std::invalid_argument naming the parameter.
   void validate() const;
 };
@@ -50,6 +54,8 @@ struct PlanDecision
   };
   Outcome outcome = Outcome::kPlanned;
   bool wait_began = false;  // kWaitingForPeople and the previous attempt was no wait (log it once)
+  bool make_room = false;  // kWaitingForPeople for make_room_after s: look for room (beginMakingRoom or
+                           // makeRoomUnavailable)
   bool abort = false;  // the goal is aborted (reason)
   std::string reason;
 };
@@ -67,6 +73,7 @@ struct CycleDecision
     kNone,
     kWatchdog,  // stopped by stale inputs (result.reason)
     kWaitingForPeople,  // planner waits for a person (info)
+    kMadeRoom,  // making room ended (reached, timed out or not drivable): waiting again (info, reason)
     kZeroCommand,  // the planner found nothing admissible / had invalid input (warning)
   };
   PlanResult result;  // the planner's result, or the stop made by the supervisor (status, reason)
@@ -96,6 +103,14 @@ public:
   bool firstCycle() const { return first_cycle_; }
   //! The last planning attempt failed while people block the goal or the route.
   bool waitingForPeople() const { return waiting_for_people_; }
+  //! Driving to the make-room point (the glue then controls towards it instead of the goal).
+  bool makingRoom() const { return making_room_; }
+  //! The glue found a make-room point after a PlanDecision::make_room and drives there.
+  void beginMakingRoom(double now);
+  //! ... or found none: look again after another make_room_after s of waiting.
+  void makeRoomUnavailable(double now);
+  //! Longest drive to a make-room point before waiting again. s.
+  static constexpr double kMakeRoomTimeout = 10.0;
 
   //! Plan now? Without a plan always; with one at planner_frequency. (The glue also replans when the
   //! followed plan is blocked.)
@@ -106,7 +121,9 @@ public:
   PlanDecision onPlanAttempt(double now, bool planned, bool people_block, const std::string& who,
                              const std::string& reason);
   //! One control cycle: `stale` (non-empty: a watchdog reason) stops the robot; without a plan it
-  //! stands (a valid command while waiting for people); otherwise `control` runs the planner once.
+  //! stands (a valid command while waiting for people); otherwise, or while making room, `control` runs
+  //! the planner once. While making room, reaching the point (kGoalReached), finding nothing drivable or
+  //! kMakeRoomTimeout end it: the robot stands and waits (a valid command), the goal goes on.
   CycleDecision onCycle(double now, const std::string& stale, bool have_plan,
                         const std::function<PlanResult()>& control);
 
@@ -119,6 +136,9 @@ private:
   double last_plan_try_ = 0.0;  // s, last planning attempt (kept across goals, as the navigator's)
   double last_plan_ok_ = 0.0;  // s, last plan (or end of a people wait): planner_patience
   double people_wait_since_ = 0.0;  // s, start of the current people wait
+  bool making_room_ = false;
+  double make_room_since_ = 0.0;  // s, start of the current make-room drive
+  double make_room_mark_ = 0.0;  // s, make_room_after counts from here (wait start, end of the last drive)
   double last_valid_cmd_ = 0.0;  // s, last valid command: controller_patience
 };
 

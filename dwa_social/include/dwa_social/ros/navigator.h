@@ -70,6 +70,9 @@ private:
   //! blocked goal. False without tracked people (then planner_patience applies).
   bool routeBlockedByPeople(std::string& who);
   bool globalPlanBlocked();
+  //! After make_room_after s of waiting for people: pick a make-room point in the local costmap
+  //! (core::makeRoomTarget) and tell the supervisor whether the robot drives there.
+  void startMakingRoom(const ros::Time& now);
   //! One DWA cycle on the local costmap; publishes cmd_vel and the tuning topics.
   core::PlanResult controlOnce(bool first_cycle);
   void publishZero();
@@ -108,6 +111,9 @@ private:
 
   geometry_msgs::PoseStamped goal_global_;
   core::Path2 global_path_;  // global frame
+  core::Pose2 make_room_goal_;  // local costmap frame, while supervisor_->makingRoom()
+  core::Path2 make_room_path_;  // local costmap frame: robot -> make_room_goal_
+  bool controlled_make_room_ = false;  // the planner's goal is make_room_goal_ (a switch calls setGoal)
   std::unique_ptr<ActionServer> server_;
 };
 

@@ -72,6 +72,8 @@ struct NavigatorParams
   double replan_hysteresis = 0.5;  // fraction of the followed plan's excess cost a new plan must save, [0, 1)
   double blocked_goal_radius = 0.8;  // m, a tracked person this close to the goal blocks it (wait, not abort), >= 0
   double people_blocked_patience = 60.0;  // s the robot waits while people block the goal or the route, > 0
+  double make_room_after = 3.0;  // s of that wait before making room for the nearest person, >= 0 (0 = never)
+  double make_room_distance = 2.5;  // m, making room drives until the nearest person is this far, > 0
   //! @throws std::invalid_argument naming the parameter.
   void validate() const;
 };
