@@ -56,9 +56,9 @@ local_costmap:
     - {name: obstacle_layer, type: "costmap_2d::ObstacleLayer"}
     - {name: social_layer, type: "social_layer::Costmap2DSocialLayer"}
     - {name: inflation_layer, type: "costmap_2d::InflationLayer"}
-  # Opt-in (session 7, not the default): `social_layer: {draw_moving_people: false}` here and in the
-  # global costmap with DWASocialPlannerROS/predicted_social/velocity_scale 1.0 leaves walkers to the
-  # planner's prediction (dwa_social/README.md).
+  # Walkers are left to the planner's prediction (predicted_social), standing people drawn: as the
+  # navigator's launch does (social_eval/launch/social_navigation.launch, draw_moving_people).
+  social_layer: {draw_moving_people: false}
   inflation_layer:
     inflation_radius: 0.35
 global_costmap:
@@ -71,3 +71,4 @@ global_costmap:
     - {name: static_layer, type: "costmap_2d::StaticLayer"}
     - {name: social_layer, type: "social_layer::Costmap2DSocialLayer"}
     - {name: inflation_layer, type: "costmap_2d::InflationLayer"}
+  social_layer: {draw_moving_people: false}

@@ -129,10 +129,9 @@ DWASocialPlannerROS:
     # The egg's velocity_scale around each predicted position (sigma_h = max(velocity_scale * speed,
     # sigma_min); sigma_s, sigma_r in proportion). The prediction already moves the walker along the
     # rollout, so the paper's 2 s egg around every predicted position counted his future twice: a 1.2 m/s
-    # walker's egg reached 6 m ahead of where he would be. 0 = the social layer's velocity_scale. Opt-in:
-    # 1.0 with the launch's draw_moving_people false was session 7's crowd change (dwa_social/README.md).
-    # s, >= 0, default 0.
-    velocity_scale: 0.0
+    # walker's egg reached 6 m ahead of where he would be. 0 = the social layer's velocity_scale. s,
+    # >= 0, default 1.0.
+    velocity_scale: 1.0
   smoothness:
     # eta: smoothness, the cost of reversing the turn direction: max(0, -w * sign(w_ref)) (rad/s), w_ref the
     # last commanded w with |w| >= 0.05 (kept through up to 10 commands nearer zero; 0 after that: no cost).

@@ -28,8 +28,8 @@
   <arg name="depth_topic" default="/camera/aligned_depth_to_color/image_raw" doc="depth aligned to colour"/>
   <arg name="camera_info_topic" default="/camera/color/camera_info" doc="colour camera_info"/>
   <arg name="social" default="true" doc="false: the social layer is disabled in both costmaps"/>
-  <arg name="draw_moving_people" default="true"
-       doc="false: the navigator's costmaps draw standing people only, walkers left to the DWA's prediction (opt-in)"/>
+  <arg name="draw_moving_people" default="false"
+       doc="true: the navigator's costmaps draw walkers' eggs too; false: standing people only, walkers left to the DWA's prediction"/>
   <arg name="rviz" default="false" doc="open rviz with config/sim_demo.rviz"/>
   <arg name="static_map_to_odom" default="true"
        doc="publish an identity map -> odom (no localisation); false when amcl or similar runs"/>

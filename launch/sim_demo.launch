@@ -18,8 +18,8 @@
   <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0 = as fast as possible"/>
   <arg name="seed" default="-1" doc="random seed; -1 = the scenario's"/>
   <arg name="social" default="true" doc="false: the social layer is disabled in both costmaps (ablation)"/>
-  <arg name="draw_moving_people" default="true"
-       doc="false: the navigator's costmaps draw standing people only, walkers left to the DWA's prediction (opt-in)"/>
+  <arg name="draw_moving_people" default="false"
+       doc="true: the navigator's costmaps draw walkers' eggs too; false: standing people only, walkers left to the DWA's prediction"/>
   <arg name="use_tracker" default="true"
        doc="false: no leg detector / fusion; the social layer draws the ground truth /sim/people"/>
   <arg name="rviz" default="false" doc="open rviz with config/sim_demo.rviz"/>

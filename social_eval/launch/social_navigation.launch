@@ -7,8 +7,8 @@
        doc="false (ablation): the social layer of both costmaps is disabled and the DWA gets no people"/>
   <arg name="people_topic" default="/people" doc="human_tracker/People the social layer draws"/>
   <arg name="scan_topic" default="scan" doc="LaserScan of the navigator's scan watchdog"/>
-  <arg name="draw_moving_people" default="true"
-       doc="false: both costmaps draw standing people only and walkers are left to the DWA's prediction (opt-in, session 7: dwa_social/README.md)"/>
+  <arg name="draw_moving_people" default="false"
+       doc="true: both costmaps draw walkers' eggs too (the social layer's own default), as they are without the DWA's prediction"/>
   <arg name="markers" default="false" doc="publish personal-space contours on /personal_space_markers/markers"/>
   <arg name="config_dir" default="$(dirname)/../../config"/>
   <arg name="machine" default="" doc="roslaunch machine of the navigator and the markers (declared by the includer)"/>
@@ -22,10 +22,10 @@
   <rosparam command="load" file="$(arg config_dir)/social_layer.yaml" ns="/navigator/local_costmap/social_layer"/>
   <param name="/navigator/global_costmap/social_layer/enabled" value="$(arg social)"/>
   <param name="/navigator/local_costmap/social_layer/enabled" value="$(arg social)"/>
-  <!-- draw_moving_people false leaves walkers to the DWA's prediction (predicted_social, passing, evasion):
-       a walker's egg drawn where he stands at update time covers where he no longer is when the robot
-       gets there. Session 7: crowd_hall 7/17 -> 14/17 held out, but doorways and head-on corridors lost
-       episodes (a robot and a yielding walker wait for each other in a door), so it is not the default. -->
+  <!-- Walkers are planned around by the DWA's prediction (predicted_social, passing, evasion: each walker
+       advanced along its velocity), so the costmaps draw standing people only: a walker's egg drawn
+       where he stands at update time covers where he no longer is when the robot gets there, and
+       swung the global route and the local scores from side to side in a crowd (session 7). -->
   <param name="/navigator/global_costmap/social_layer/draw_moving_people" value="$(arg draw_moving_people)"/>
   <param name="/navigator/local_costmap/social_layer/draw_moving_people" value="$(arg draw_moving_people)"/>
   <!-- The DWA's own people prediction: the ablation turns it off too (an unused topic), so social:=false

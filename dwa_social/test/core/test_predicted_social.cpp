@@ -89,9 +89,9 @@ TEST(PredictedSocial, ItsOwnVelocityScaleShortensTheEggAtThePredictedPosition)
   critics::PredictedSocialCritic paper(1.0, paperEgg());
   paper.prepare(f.ctx);
   EXPECT_GT(paper.score(far, core::FootprintStats{}).raw, 0.0);
-  // 0 (the default) is the layer's own velocity_scale; negative is refused naming the key.
+  // 0 is the layer's own velocity_scale, the default 1 s; negative is refused naming the key.
   EXPECT_DOUBLE_EQ(paperEgg().predictedPersonalSpace().velocity_scale, paperEgg().personal_space.velocity_scale);
-  EXPECT_DOUBLE_EQ(core::PredictionParams{}.velocity_scale, 0.0);
+  EXPECT_DOUBLE_EQ(core::PredictionParams{}.predictedPersonalSpace().velocity_scale, 1.0);
   p.velocity_scale = -1.0;
   try
   {

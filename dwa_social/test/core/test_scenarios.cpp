@@ -434,7 +434,7 @@ TEST(Scenario, EvasionGetsTheRobotOutOfTheWayOfAnInattentiveOvertaker)
   EXPECT_TRUE(evaded.reached);
 }
 
-// Session 7's opt-in (not the default). A walker approaches the robot's line from the side and crosses it
+// The default since session 8 (session 7's opt-in). A walker approaches the robot's line from the side and crosses it
 // 2 m behind the robot (open 10 m hall, robot along y = 5 from x = 1 to 9 at up to 0.5 m/s; the walker
 // walks -y along x = 5 at 1.2 m/s, on the line at t = 12 s, when the robot is near x = 7). The paper's egg (sigma_h = 2 v = 2.4 m) drawn
 // where the walker is reaches 6 m ahead of him and covers the line in front of the robot long before he
@@ -449,17 +449,16 @@ TEST(Scenario, AWalkerWhoWillCrossBehindTheRobotDoesNotMakeItGiveWay)
   const auto walker = [](double t) {
     return std::vector<sl::PersonState>{ sl::PersonState{ 5.0, 5.0 + 1.2 * (12.0 - t), 0.0, -1.2 } };
   };
-  dwa_social::core::PlannerParams paper = World::plannerParams(), opt_in = World::plannerParams();
+  dwa_social::core::PlannerParams paper = World::plannerParams(), shipped = World::plannerParams();
   paper.prediction.velocity_scale = 0.0;  // the social layer's own 2 s (the default)
-  opt_in.prediction.velocity_scale = 1.0;  // session 7's opt-in
   World drawn({}, true, 10.0), predicted({}, true, 10.0);
   drawn.predictPeople(true);
   predicted.predictPeople(true);
   predicted.drawMovingPeople(false);
   const Outcome a = drawn.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, walker, paper);
-  const Outcome b = predicted.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, walker, opt_in);
+  const Outcome b = predicted.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, walker, shipped);
   World empty({}, true, 10.0);
-  const Outcome free = empty.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, nullptr, opt_in);
+  const Outcome free = empty.run(Pose2{ 1.0, 5.0, 0.0 }, Pose2{ 9.0, 5.0, 0.0 }, 60.0, nullptr, shipped);
   const double path_a = a.pathLength(), path_b = b.pathLength();
   std::printf("walker crossing behind: drawn + 2 s egg %.1f s, %.1f m, min %.2f m | predicted only, 1 s egg %.1f s, "
               "%.1f m, min %.2f m | nobody %.1f s\n",

@@ -75,9 +75,8 @@ struct PredictionParams
   //! s, the egg's velocity_scale at the predicted positions (sigma_h = max(velocity_scale * speed, sigma_min),
   //! sigma_s and sigma_r in proportion): the walker's motion over the rollout is already in the prediction,
   //! so the egg drawn around each predicted position need not stretch as far again. 0 = the social
-  //! layer's velocity_scale (the paper's egg, 2 s). >= 0, default 0 (1 s with walkers undrawn in the
-  //! costmaps was tried in session 7: dwa_social/README.md).
-  double velocity_scale = 0.0;
+  //! layer's velocity_scale (the paper's egg, 2 s). >= 0, default 1.0 (crowd dev set, session 7).
+  double velocity_scale = 1.0;
 
   //! The personal-space model the prediction scores: personal_space with velocity_scale applied.
   social_layer::core::PersonalSpaceParams predictedPersonalSpace() const
