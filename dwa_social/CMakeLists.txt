@@ -93,6 +93,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t ${DWA_SOCIAL_GLUE_TESTS})
     get_filename_component(name ${t} NAME_WE)
     catkin_add_gtest(dwa_social_glue_${name} ${t})
+    target_compile_definitions(dwa_social_glue_${name} PRIVATE DWA_SOCIAL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config")
     target_link_libraries(dwa_social_glue_${name} dwa_social_ros ${DWA_SOCIAL_CORE_LIBS} ${catkin_LIBRARIES}
                           ${GTEST_MAIN_LIBRARIES})
     add_dependencies(dwa_social_glue_${name} ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
