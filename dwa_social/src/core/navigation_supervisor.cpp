@@ -1,5 +1,7 @@
 #include "dwa_social/core/navigation_supervisor.h"
 
+#include <string>
+
 #include "dwa_social/core/validation.h"
 
 namespace dwa_social
@@ -158,7 +160,8 @@ CycleDecision NavigationSupervisor::onCycle(double now, const std::string& stale
       const std::string why = r.status == PlanStatus::kGoalReached ?
                                   "made room" :
                                   (now - make_room_since_ > kMakeRoomTimeout ?
-                                       "made room for kMakeRoomTimeout" :
+                                       "made room for " + std::to_string(static_cast<int>(kMakeRoomTimeout)) +
+                                           " s (the longest make-room drive)" :
                                        "cannot make room further (" + r.reason + ")");
       making_room_ = false;
       make_room_mark_ = now;

@@ -1,12 +1,11 @@
 #include "dwa_social/ros/parameters.h"
 
-#include "dwa_social/core/make_room.h"
-
 #include <cmath>
 #include <map>
 #include <vector>
 
 #include "dwa_social/core/critic_factory.h"
+#include "dwa_social/core/make_room.h"
 
 #include "dwa_social/core/replan_policy.h"
 #include "dwa_social/core/validation.h"

@@ -375,7 +375,7 @@ TEST(NavigationSupervisor, MakingRoomEndsWhenNothingIsDrivableOrAfterItsTimeout)
   s.beginMakingRoom(6.2);
   s.onCycle(10.0, "", false, returns(result(PlanStatus::kFollowing, 0.1, 0.0)));
   c = s.onCycle(6.2 + NavigationSupervisor::kMakeRoomTimeout + 0.1, "", false, mustNotRun());
-  EXPECT_EQ(c.result.reason, "made room for kMakeRoomTimeout; waiting for people");
+  EXPECT_EQ(c.result.reason, "made room for 10 s (the longest make-room drive); waiting for people");
   EXPECT_EQ(c.command, CycleDecision::Command::kZero);
   // A stale input stops a make-room drive like any other.
   ASSERT_TRUE(s.onPlanAttempt(19.5, false, true, "p", "no path").make_room);
