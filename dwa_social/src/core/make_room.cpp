@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "dwa_social/core/path_shortcut.h"
 #include "dwa_social/core/validation.h"
+#include "social_layer/core/cost_values.h"
 
 namespace dwa_social
 {
@@ -12,7 +14,6 @@ namespace core
 {
 namespace
 {
-constexpr std::uint8_t kInscribed = 253;  // costmap_2d INSCRIBED_INFLATED_OBSTACLE
 constexpr double kMinStep = 0.3;  // m
 constexpr double kMinGain = 0.25;  // m farther from the nearest person than now
 
@@ -29,20 +30,16 @@ double nearest(const std::vector<Point>& people, double x, double y)
   return best;
 }
 
+//! The straight segment is drivable for a round robot's centre: both ends on the grid (so is all of it)
+//! and no sample at or above INSCRIBED_INFLATED_OBSTACLE (unknown included): path_shortcut's segmentCost.
 bool segmentFree(const social_layer::core::GridView& grid, double x0, double y0, double x1, double y1)
 {
-  const double length = std::hypot(x1 - x0, y1 - y0);
-  const int n = std::max(1, static_cast<int>(std::ceil(length / (0.5 * grid.resolution))));
-  for (int k = 0; k <= n; ++k)
-  {
-    const double f = static_cast<double>(k) / n;
-    unsigned mx, my;
-    if (!grid.worldToMap(x0 + f * (x1 - x0), y0 + f * (y1 - y0), mx, my))
-      return false;
-    if (grid.data[grid.index(mx, my)] >= kInscribed)
-      return false;
-  }
-  return true;
+  unsigned i, j;
+  if (!grid.worldToMap(x0, y0, i, j) || !grid.worldToMap(x1, y1, i, j))
+    return false;
+  PathCostModel model;
+  model.traversable = [](std::uint8_t c) { return c < social_layer::costs::INSCRIBED_INFLATED_OBSTACLE; };
+  return std::isfinite(segmentCost(grid, model, { x0, y0 }, { x1, y1 }));
 }
 }  // namespace
 
@@ -71,13 +68,16 @@ std::optional<Pose2> makeRoomTarget(const Pose2& robot, const std::vector<Predic
   }
   if (!std::isfinite(robot.x) || !std::isfinite(robot.y) || grid.data == nullptr)
     return fail("no robot pose or grid");
-  const double d0 = nearest(now, robot.x, robot.y);
+  const Point* closest = nullptr;
+  double d0 = std::numeric_limits<double>::infinity();
+  for (const Point& p : now)
+    if (std::hypot(p.x - robot.x, p.y - robot.y) < d0)
+    {
+      d0 = std::hypot(p.x - robot.x, p.y - robot.y);
+      closest = &p;
+    }
   if (!(d0 < params.distance))
     return fail("nobody within make_room_distance");
-  const Point* closest = nullptr;
-  for (const Point& p : now)
-    if (std::hypot(p.x - robot.x, p.y - robot.y) == d0)
-      closest = &p;
   // Away from the nearest person (a person exactly on the robot's centre: straight back).
   const double away = d0 > 1e-6 ? std::atan2(robot.y - closest->y, robot.x - closest->x) : robot.theta + M_PI;
   const double step = std::max(kMinStep, params.distance - d0);

@@ -60,8 +60,7 @@ Navigator::Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
   supervisor.planner_patience = params_.planner_patience;
   supervisor.controller_patience = params_.controller_patience;
   supervisor.people_blocked_patience = params_.people_blocked_patience;
-  supervisor.make_room.after = params_.make_room_after;
-  supervisor.make_room.distance = params_.make_room_distance;
+  supervisor.make_room = params_.makeRoom();
   supervisor_ = std::make_unique<core::NavigationSupervisor>(supervisor);
   const double period = 1.0 / params_.controller_frequency;
   core::PlannerParams planner_params = ros_glue::loadPlannerParams(ros::NodeHandle(pnh_, "DWASocialPlannerROS"), period);
@@ -303,10 +302,9 @@ void Navigator::startMakingRoom(const ros::Time& now)
   std::optional<core::Pose2> target;
   if (local_costmap_->getRobotPose(robot))
   {
-    const core::MakeRoomParams p{ params_.make_room_after, params_.make_room_distance };
     std::lock_guard<std::mutex> lock(local_costmap_->mutex());
     target = core::makeRoomTarget(ros_glue::toPose2(robot.pose), peopleAt(now),
-                                  local_costmap_->layeredCostmap().costmap().view(), p, &why);
+                                  local_costmap_->layeredCostmap().costmap().view(), params_.makeRoom(), &why);
   }
   if (!target)
   {

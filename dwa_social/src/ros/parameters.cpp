@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "dwa_social/core/critic_factory.h"
-#include "dwa_social/core/make_room.h"
 
 #include "dwa_social/core/replan_policy.h"
 #include "dwa_social/core/validation.h"
@@ -223,7 +222,7 @@ void NavigatorParams::validate() const
   core::ReplanPolicy{ replan_hysteresis }.validate();
   requireParam(blocked_goal_radius >= 0.0, "blocked_goal_radius", blocked_goal_radius, ">= 0 (m)");
   requireParam(people_blocked_patience > 0.0, "people_blocked_patience", people_blocked_patience, "> 0 (s)");
-  core::MakeRoomParams{ make_room_after, make_room_distance }.validate();
+  makeRoom().validate();
   if (people_topic.empty())
     throw std::invalid_argument("parameter 'people_topic' must not be empty");
 }

@@ -10,6 +10,7 @@
 
 #include "dwa_social/DWASocialConfig.h"
 #include "dwa_social/core/global_planner.h"
+#include "dwa_social/core/make_room.h"
 #include "dwa_social/core/planner_params.h"
 #include "social_layer/core/personal_space_params.h"
 #include "social_layer/core/social_layer.h"
@@ -74,6 +75,8 @@ struct NavigatorParams
   double people_blocked_patience = 60.0;  // s the robot waits while people block the goal or the route, > 0
   double make_room_after = 3.0;  // s of that wait before making room for the nearest person, >= 0 (0 = never)
   double make_room_distance = 2.5;  // m, making room drives until the nearest person is this far, > 0
+  //! make_room_after / make_room_distance as the core's struct (supervisor, makeRoomTarget, validation).
+  core::MakeRoomParams makeRoom() const { return { make_room_after, make_room_distance }; }
   //! @throws std::invalid_argument naming the parameter.
   void validate() const;
 };
