@@ -13,6 +13,18 @@ namespace
 constexpr double kOncomingCos = -0.5;  // cos 120 deg: the person walks against the robot's heading
 // m/s: slower people (a standing person whose track velocity jitters) are not oncoming walkers
 constexpr double kMinOncomingSpeed = 0.3;
+
+// m: is there `needed` room beside the person's line at `from`, along the unit normal (nx, ny)? The robot
+// centre stepped outwards a cell at a time (heading `theta`) must not collide anywhere on the way.
+bool roomBeside(const dwa_social::core::CostmapView& view, double x, double y, double nx, double ny, double theta,
+                double needed)
+{
+  const double step = view.grid().resolution;
+  for (double d = 0.0; d <= needed + 1e-9; d += step)
+    if (view.isColliding(dwa_social::core::Pose2{ x + d * nx, y + d * ny, theta }))
+      return false;
+  return true;
+}
 }  // namespace
 
 PassingSideCritic::PassingSideCritic(double weight, double offset, double floor,
@@ -50,8 +62,26 @@ void PassingSideCritic::prepare(const core::CriticContext& ctx)
     if (!against || !ahead)
       continue;
     const double reach = core::personalSpaceReach(p.state, ps, robot_radius);
-    people_.push_back(Person{ p.state, std::max(0.0, p.age), c, s, reach * reach });
+    const double needed = ps.body_radius + prediction_.margin + robot_radius;
+    people_.push_back(Person{ p.state, std::max(0.0, p.age), c, s, reach * reach, chooseSide(ctx, p.state, c, s, needed) });
   }
+}
+
+int PassingSideCritic::chooseSide(const core::CriticContext& ctx, const sl::PersonState& p, double c, double s,
+                                  double needed) const
+{
+  if (ctx.view == nullptr || ctx.view->grid().data == nullptr || !(ctx.view->grid().resolution > 0.0))
+    return 1;
+  // The person's line level with the robot, and halfway there: where the two pass each other.
+  const double along = (ctx.robot.x - p.x) * c + (ctx.robot.y - p.y) * s;  // > 0: the robot is ahead
+  bool left = true, right = true;
+  for (const double f : { 0.5, 1.0 })
+  {
+    const double x = p.x + f * along * c, y = p.y + f * along * s;
+    left = left && roomBeside(*ctx.view, x, y, -s, c, ctx.robot.theta, needed);
+    right = right && roomBeside(*ctx.view, x, y, s, -c, ctx.robot.theta, needed);
+  }
+  return left || !right ? 1 : -1;
 }
 
 core::CriticScore PassingSideCritic::score(const core::Trajectory& traj, const core::FootprintStats&) const
@@ -76,7 +106,7 @@ core::CriticScore PassingSideCritic::score(const core::Trajectory& traj, const c
       if (d_f <= 0.0)
         continue;
       const double d_s = -dx * p.s + dy * p.c;  // > 0: the pose is to the person's left
-      worst = std::max(worst, offset_ - d_s);
+      worst = std::max(worst, offset_ - p.side * d_s);
     }
     sum += worst * traj.dt;
   }

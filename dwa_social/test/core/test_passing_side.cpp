@@ -2,6 +2,10 @@
 // offset to the person's left at the predicted position, poses behind the person cost nothing.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
 #include "dwa_social/critics/passing_side.h"
 #include "people_critic_fixture.h"
 #include "social_layer/core/footprint.h"
@@ -26,6 +30,36 @@ Trajectory at(double x, double y, double dt = 0.5)
 
 struct Fixture : test::PeopleCriticFixture
 {
+};
+
+// A corridor along x in an 8 x 8 m grid (0.05 m, origin (-4, -4)): walls (254) beyond +-half_width, the
+// inflation's inscribed band (253) 0.2 m inside them, as the navigator's local costmap has them.
+struct Corridor
+{
+  std::vector<std::uint8_t> cells = std::vector<std::uint8_t>(160 * 160, 0);
+  explicit Corridor(double half_width)
+  {
+    const sl::GridView g = view();
+    for (unsigned j = 0; j < g.size_y; ++j)
+      for (unsigned i = 0; i < g.size_x; ++i)
+      {
+        double x, y;
+        g.mapToWorld(static_cast<int>(i), static_cast<int>(j), x, y);
+        if (std::fabs(y) >= half_width)
+          cells[g.index(i, j)] = 254;
+        else if (std::fabs(y) >= half_width - 0.2)
+          cells[g.index(i, j)] = 253;
+      }
+  }
+  sl::GridView view()
+  {
+    sl::GridView g;
+    g.data = cells.data();
+    g.size_x = g.size_y = 160;
+    g.resolution = 0.05;
+    g.origin_x = g.origin_y = -4.0;
+    return g;
+  }
 };
 }  // namespace
 
@@ -77,4 +111,55 @@ TEST(PassingSide, FarAwayOrStaleOrZeroWeightCostsNothing)
   critics::PassingSideCritic off(0.0, 1.0, 1.7, core::PredictionParams{});
   off.prepare(f.ctx);
   EXPECT_DOUBLE_EQ(off.score(at(0.3, 0.0), core::FootprintStats{}).raw, 0.0);
+}
+
+TEST(PassingSide, NoRoomOnTheWalkersLeftAsksForHisRight)
+{
+  // The dev suite's head_on_1001: a 1.91 m corridor, an inattentive walker 0.22 m right of the centre
+  // line (his left, -y, is the robot's right), the robot 0.16 m right of it. Keeping right would put the
+  // robot between him and the wall: 0.535 m from his line to the inscribed band, less than
+  // body_radius 0.25 + margin 0.1 + robot 0.2 = 0.55 m. His right has 0.975 m.
+  Fixture f;
+  Corridor corridor(0.955);
+  f.view.update(corridor.view());
+  f.ctx.robot = Pose2{ 0.0, -0.16, 0.0 };
+  f.people = { PredictedPerson{ sl::PersonState{ 3.0, -0.22, -1.0, 0.0 }, 0.0 } };
+  critics::PassingSideCritic critic(1.0, 1.0, 1.7, core::PredictionParams{});
+  critic.prepare(f.ctx);
+  ASSERT_EQ(critic.oncomingPeople(), 1u);
+  EXPECT_EQ(critic.passingSide(0), -1);
+  // Predicted at t = 0.5 s to (2.5, -0.22): a pose 0.6 m to his right (+y) costs (1 - 0.6) x 0.5, one
+  // 0.3 m to his left (1 + 0.3) x 0.5: the robot is drawn to the side that exists.
+  EXPECT_NEAR(critic.score(at(0.3, 0.38), core::FootprintStats{}).raw, 0.2, 1e-9);
+  EXPECT_NEAR(critic.score(at(0.3, -0.52), core::FootprintStats{}).raw, 0.65, 1e-9);
+}
+
+TEST(PassingSide, RoomOnHisLeftKeepsRightAndNoRoomAnywhereToo)
+{
+  Fixture f;
+  f.ctx.robot = Pose2{ 0.0, 0.2, 0.0 };
+  f.people = { PredictedPerson{ sl::PersonState{ 3.0, -0.19, -1.5, 0.0 }, 0.0 } };
+  critics::PassingSideCritic critic(1.0, 1.0, 1.7, core::PredictionParams{});
+  {
+    Corridor wide(1.66);  // 3.3 m: 1.27 m on his left
+    f.view.update(wide.view());
+    critic.prepare(f.ctx);
+    ASSERT_EQ(critic.oncomingPeople(), 1u);
+    EXPECT_EQ(critic.passingSide(0), 1);
+  }
+  {
+    Corridor narrow(0.6);  // 1.2 m, the walker on the centre line: 0.4 m to the inscribed band each side
+    f.people = { PredictedPerson{ sl::PersonState{ 3.0, 0.0, -1.0, 0.0 }, 0.0 } };
+    f.ctx.robot = Pose2{ 0.0, 0.0, 0.0 };
+    f.view.update(narrow.view());
+    critic.prepare(f.ctx);
+    EXPECT_EQ(critic.passingSide(0), 1);  // neither side passes: the convention stays
+  }
+  {
+    // No grid yet (the fixture's view before any update): the convention.
+    Fixture g;
+    g.people = f.people;
+    critic.prepare(g.ctx);
+    EXPECT_EQ(critic.passingSide(0), 1);
+  }
 }
