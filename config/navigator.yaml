@@ -196,8 +196,9 @@ DWASocialPlannerROS:
   evade_people: true
   # How far ahead the evasion judges predicted distances, each trajectory continued straight past its
   # rollout (3 s: a walker closing at 1 m/s is seen 3 s before contact, not sim_time's 1.7 s). s, [0, 60],
-  # default 0 (the rollout only: not better on the dev suite, see dwa_social/README.md).
-  evasion_look_ahead: 0.0
+  # 0 = the rollout only; default 3 (head_on tuning seeds 3 and 5: 24/24 against 19/24 with 0, the robot
+  # steps aside instead of standing in an inattentive walker's line; see dwa_social/README.md).
+  evasion_look_ahead: 3.0
   # Stall relaxation: while following a plan the robot commanded |v| < 0.05 m/s for this long (standing
   # at the edge of a standing group's personal space, every forward trajectory costing more than it
   # earns), the weights of social, predicted_social and passing are scaled by stall_relax_factor, again

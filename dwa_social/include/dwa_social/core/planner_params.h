@@ -80,8 +80,9 @@ struct PlannerParams
   bool evade_people = true;
   //! s, how far ahead the evasion judges the predicted distances, each trajectory continued straight past
   //! its rollout (a walker closing at 1 m/s is then seen this long before contact); 0 = the rollout only
-  //! (sim_time), >= 0. Off by default: on the dev suite it did not beat the rollout (dwa_social/README.md).
-  double evasion_look_ahead = 0.0;
+  //! (sim_time), >= 0. Default 3 s since session 9: with walkers left to the prediction a standing robot
+  //! stepped aside for an inattentive walker in time (head_on seeds 3 and 5: 24/24 against 19/24).
+  double evasion_look_ahead = 3.0;
   //! Relaxing the social critics' weights when the robot stands still while following (stall_relaxation.h).
   StallRelaxationParams stall;
   PredictionParams prediction;  // predictive social critic (personal_space: the social layer's values)
