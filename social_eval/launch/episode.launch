@@ -32,5 +32,7 @@
     <param name="eval_config" value="$(arg eval_config)"/>
     <param name="cycle_time_topic" value="$(arg cycle_time_topic)"/>
     <param name="latency_topic" value="$(arg latency_topic)"/>
+    <!-- the fused tracks the navigator sees (judging contacts: was the person tracked?) -->
+    <param name="tracked_topic" value="$(eval '/people' if use_tracker else '')"/>
   </node>
 </launch>

@@ -10,15 +10,15 @@ import pytest
 from helpers import straight_pass
 from social_common.params import ParameterError
 from social_eval.core.collisions import judge_contacts
-from social_eval.core.episode import EpisodeTrace
+from social_eval.core.episode import EpisodeTrace, padded_people
 from social_eval.core.eval_params import EvalParams
 from social_eval.core.freezing import freezing_time, way_open
 from social_eval.core.metrics import compute_metrics
 from social_eval.core.personal_space import PersonalSpaceParams
 from social_eval.core.statistics import paired_median_ratio, wilson_interval
 from social_eval.core.suite_definition import load_suite, suite_from_mapping
-from social_eval.core.suite_report import (OVERALL, category_rows, check_targets, worst_episodes,
-                                           write_suite_report)
+from social_eval.core.suite_report import (OVERALL, category_rows, check_targets, markdown_contacts,
+                                           worst_episodes, write_suite_report)
 
 ROOT = Path(__file__).resolve().parents[3]
 SPACE = PersonalSpaceParams()
@@ -77,6 +77,59 @@ def test_wall_contact_is_always_the_robots():
     trace = _contact_trace(0.0, lateral=5.0)
     (judged,) = judge_contacts(trace)
     assert not judged.with_person and judged.robot_caused
+
+
+def _tracked(trace, since: float, step: float = 0.1, offset: float = 0.1):
+    """Tracker messages every `step` s up to the contact at 1 s: the person (truth + offset) from `since`
+    on, a far-away false track before."""
+    tt = np.arange(0.0, 1.0 + 1e-9, step)
+    rows = []
+    for stamp in tt:
+        k = int(np.searchsorted(trace.t, stamp + 1e-9, side="right")) - 1
+        truth = trace.people_xy[k, 0]
+        rows.append([truth + [offset, 0.0]] if stamp >= since - 1e-9 else [[50.0, 50.0]])
+    return dataclasses.replace(trace, tracked_t=tt, tracked_xy=padded_people([np.array(r) for r in rows]))
+
+
+def test_a_contact_says_how_long_the_touched_person_had_been_tracked():
+    base = _contact_trace(0.0, person_velocity=(0.0, -0.1))
+    (late,) = judge_contacts(_tracked(base, since=0.6))
+    assert late.tracked_for == pytest.approx(0.4)
+    (early,) = judge_contacts(_tracked(base, since=0.0))
+    assert early.tracked_for == pytest.approx(1.0)
+    # A track 0.7 m off is someone else's: not tracked at the contact.
+    (off,) = judge_contacts(_tracked(base, since=0.0, offset=0.7))
+    assert off.tracked_for == 0.0
+    # No tracker recording (ground truth fed): unknown.
+    (unknown,) = judge_contacts(base)
+    assert math.isnan(unknown.tracked_for)
+    m = compute_metrics(_tracked(base, since=0.6), SPACE, EvalParams())
+    assert m.contact_tracked_for == pytest.approx(0.4)
+    assert math.isnan(compute_metrics(base, SPACE, EvalParams()).contact_tracked_for)
+    wall = _tracked(_contact_trace(0.0, lateral=5.0), since=0.0)
+    (judged,) = judge_contacts(wall)
+    assert not judged.with_person and math.isnan(judged.tracked_for)
+
+
+def test_tracked_people_survive_save_and_load_and_old_traces_load_without(tmp_path):
+    trace = _tracked(_contact_trace(0.0, person_velocity=(0.0, -0.1)), since=0.5)
+    back = EpisodeTrace.load(trace.save(tmp_path / "e.npz"))
+    np.testing.assert_allclose(back.tracked_t, trace.tracked_t)
+    np.testing.assert_allclose(back.tracked_xy, trace.tracked_xy)
+    with np.load(tmp_path / "e.npz") as data:
+        old = {k: data[k] for k in data.files if not k.startswith("tracked_")}
+    np.savez(tmp_path / "old.npz", **old)
+    old_trace = EpisodeTrace.load(tmp_path / "old.npz")
+    assert old_trace.tracked_t.shape == (0,) and old_trace.tracked_xy.shape == (0, 0, 2)
+    assert padded_people([np.zeros((2, 2)), np.zeros((0, 2))]).shape == (2, 2, 2)
+
+
+def test_the_suite_report_lists_the_contacts_with_their_tracking():
+    hit = compute_metrics(_tracked(_contact_trace(0.0, person_velocity=(0.0, -0.1)), since=0.6), SPACE,
+                          EvalParams())
+    text = markdown_contacts([hit], {"synthetic": "head_on"})
+    assert "| synthetic | head_on | 1 / 0 | 0.4 |" in text
+    assert markdown_contacts([], {}) == ""
 
 
 # --- freezing ---------------------------------------------------------------------------------------

@@ -99,6 +99,11 @@ class EpisodeTrace:
         s, scan -> cmd_vel latency of each planned command (the navigator's ``~cmd_latency``: stamp of
         the newest scan in the local costmap to the publication of the command computed from it);
         empty when the navigator does not report it (older traces load with it empty).
+    tracked_t : np.ndarray, shape (M,)
+        s, stamps of the tracker's People messages (what the navigator was told), when recorded.
+    tracked_xy : np.ndarray, shape (M, K, 2)
+        Their people in map (m), NaN-padded to the largest count K; empty when the tracker was not
+        recorded (ground-truth-fed episodes, older traces).
     """
 
     info: EpisodeInfo
@@ -113,6 +118,8 @@ class EpisodeTrace:
     cycle_times: np.ndarray = field(default_factory=lambda: np.zeros(0))
     collision_times: np.ndarray = field(default_factory=lambda: np.zeros(0))
     cmd_latencies: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    tracked_t: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    tracked_xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 2)))
 
     def save(self, path: Union[str, Path]) -> Path:
         """Write one .npz (the metadata as JSON inside); returns the path written."""
@@ -124,7 +131,8 @@ class EpisodeTrace:
                                 person_ids=self.person_ids, people_xy=self.people_xy,
                                 people_v=self.people_v, cmd_t=self.cmd_t, cmd=self.cmd,
                                 cycle_times=self.cycle_times, collision_times=self.collision_times,
-                                cmd_latencies=self.cmd_latencies)
+                                cmd_latencies=self.cmd_latencies, tracked_t=self.tracked_t,
+                                tracked_xy=self.tracked_xy)
         return path
 
     @classmethod
@@ -138,6 +146,8 @@ class EpisodeTrace:
                 arrays = {k: data[k] for k in ("t", "robot_pose", "robot_twist", "person_ids", "people_xy",
                                                "people_v", "cmd_t", "cmd", "cycle_times", "collision_times")}
                 arrays["cmd_latencies"] = data["cmd_latencies"] if "cmd_latencies" in data.files else np.zeros(0)
+                arrays["tracked_t"] = data["tracked_t"] if "tracked_t" in data.files else np.zeros(0)
+                arrays["tracked_xy"] = data["tracked_xy"] if "tracked_xy" in data.files else np.zeros((0, 0, 2))
         except (OSError, KeyError, TypeError, ValueError) as exc:
             raise ValueError(f"{path}: not an episode trace: {exc}") from None
         return cls(info=info, **arrays)
@@ -167,6 +177,16 @@ class PeopleTable:
             for i, values in row.items():
                 data[r, column[i]] = values
         return np.array(ids, dtype=int), data[..., :2], data[..., 2:]
+
+
+def padded_people(rows: Sequence[np.ndarray]) -> np.ndarray:
+    """(M, K, 2) from M arrays of (k_i, 2) positions, NaN-padded to K = max k_i."""
+    k = max((len(r) for r in rows), default=0)
+    out = np.full((len(rows), k, 2), np.nan)
+    for i, r in enumerate(rows):
+        r = np.asarray(r, dtype=float).reshape(-1, 2)
+        out[i, :len(r)] = r
+    return out
 
 
 def empty_people(t_count: int) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -97,6 +97,7 @@ class EpisodeMetrics:
     freezing_time: float = NAN   # s stopped with a way to the goal open
     latency_p50_ms: float = NAN  # scan -> cmd_vel
     latency_p99_ms: float = NAN
+    contact_tracked_for: float = NAN  # s, shortest time a touched person had been tracked (collisions.py)
 
     def to_dict(self) -> Dict[str, Any]:
         """Plain JSON-friendly mapping (NaN stays NaN; the report writes it as null)."""
@@ -257,4 +258,6 @@ def compute_metrics(trace: EpisodeTrace, space: PersonalSpaceParams, params: Eva
         final_goal_distance=NAN if distance is None else distance,
         robot_collisions=sum(j.robot_caused for j in judged), freezing_time=freeze,
         latency_p50_ms=float(np.median(latencies) * 1e3) if len(latencies) else NAN,
-        latency_p99_ms=float(np.percentile(latencies, 99) * 1e3) if len(latencies) else NAN)
+        latency_p99_ms=float(np.percentile(latencies, 99) * 1e3) if len(latencies) else NAN,
+        contact_tracked_for=min((j.tracked_for for j in judged if j.with_person and math.isfinite(j.tracked_for)),
+                                default=NAN))

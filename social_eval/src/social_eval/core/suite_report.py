@@ -202,6 +202,20 @@ def markdown_targets(checks: Sequence[TargetCheck]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def markdown_contacts(metrics: Sequence[EpisodeMetrics], categories: Mapping[str, str]) -> str:
+    """The social-layer episodes with a contact: whose it was and how long the tracker had reported the
+    touched person (under ~1 s the navigator could hardly react: perception; longer: the planner)."""
+    hit = [m for m in metrics if m.social and m.collisions > 0]
+    if not hit:
+        return ""
+    lines = ["| episode | category | contacts / robot's | touched person tracked for (s) |", "|---|---|---|---|"]
+    for m in sorted(hit, key=lambda m: m.scenario):
+        seen = "n/a" if not math.isfinite(m.contact_tracked_for) else f"{m.contact_tracked_for:.1f}"
+        lines.append(f"| {m.scenario} | {categories.get(m.scenario, m.scenario)} | {m.collisions} / "
+                     f"{m.robot_collisions} | {seen} |")
+    return "\nContacts (social layer on):\n\n" + "\n".join(lines) + "\n"
+
+
 def worst_episodes(metrics: Sequence[EpisodeMetrics], count: int) -> List[EpisodeMetrics]:
     """The ``count`` worst social-layer episodes: failures first (collision, timeout, ...), then the
     longest intrusion, then the longest freezing."""
@@ -267,7 +281,7 @@ def write_suite_report(directory: Path, metrics: Sequence[EpisodeMetrics], categ
     directory.mkdir(parents=True, exist_ok=True)
     rows = category_rows(metrics, categories)
     checks = check_targets(rows)
-    text = markdown_rows(rows) + "\n" + markdown_targets(checks)
+    text = markdown_rows(rows) + "\n" + markdown_targets(checks) + markdown_contacts(metrics, categories)
     (directory / "suite.md").write_text(text, encoding="utf-8")
     episodes = [{**m.to_dict(), "category": categories.get(m.scenario, m.scenario)} for m in metrics]
     document = {"meta": meta, "rows": [asdict(r) for r in rows], "targets": [asdict(c) for c in checks],

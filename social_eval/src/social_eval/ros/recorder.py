@@ -10,7 +10,8 @@ episode ends when the action finishes, at the first contact (``stop_on_collision
 
 Node ``episode_recorder`` (private parameters): ``scenario`` (YAML path), ``seed``, ``social``,
 ``use_tracker``, ``output`` (.npz path), ``eval_config`` (config/social_eval.yaml), ``cycle_time_topic``
-("" = none), ``latency_topic`` (std_msgs/Float64 scan -> cmd_vel latency, s; "" = none), ``server_timeout`` (wall s to wait for the action server). It exits when done, so as a
+("" = none), ``tracked_topic`` (the tracker's human_tracker/People, any frame, transformed into map at
+each stamp: which people the navigator was told about, for judging contacts; "" = none), ``latency_topic`` (std_msgs/Float64 scan -> cmd_vel latency, s; "" = none), ``server_timeout`` (wall s to wait for the action server). It exits when done, so as a
 ``required`` node it ends the launch.
 """
 from __future__ import annotations
@@ -35,7 +36,7 @@ from human_tracker.msg import People
 from social_common.params import ParameterError
 from social_common.rotation import quaternion_from_yaw, yaw_from_quaternion
 from social_eval.core.episode import (END_ABORTED, END_COLLISION, END_GOAL, END_SHUTDOWN, END_TIME_LIMIT,
-                                      EpisodeInfo, EpisodeTrace, PeopleTable)
+                                      EpisodeInfo, EpisodeTrace, PeopleTable, padded_people)
 from social_eval.core.eval_params import EvalParams, load_eval_params
 
 #: actionlib terminal state names.
@@ -59,10 +60,12 @@ class EpisodeRecorder:
         std_msgs/Float64 topic of controller cycle durations (s), "" for none.
     latency_topic : str
         std_msgs/Float64 topic of scan -> cmd_vel latencies (s), "" for none.
+    tracked_topic : str
+        human_tracker/People topic of the tracker's output, "" for none.
     """
 
     def __init__(self, goal: Tuple[float, float, float], time_limit: float, params: EvalParams,
-                 cycle_time_topic: str = "", latency_topic: str = "") -> None:
+                 cycle_time_topic: str = "", latency_topic: str = "", tracked_topic: str = "") -> None:
         self.goal = tuple(float(g) for g in goal)
         self.time_limit = float(time_limit)
         self.params = params
@@ -78,6 +81,8 @@ class EpisodeRecorder:
         self._cycles: List[float] = []
         self._latencies: List[float] = []
         self._collision_times: List[float] = []
+        self._tracked_t: List[float] = []
+        self._tracked_xy: List[np.ndarray] = []
         self._collisions_at_start: Optional[int] = None
         self._collisions = 0
         self._last_twist = (0.0, 0.0)
@@ -92,6 +97,8 @@ class EpisodeRecorder:
             self._subs.append(rospy.Subscriber(cycle_time_topic, Float64, self._on_cycle, queue_size=50))
         if latency_topic:
             self._subs.append(rospy.Subscriber(latency_topic, Float64, self._on_latency, queue_size=50))
+        if tracked_topic:
+            self._subs.append(rospy.Subscriber(tracked_topic, People, self._on_tracked, queue_size=50))
         self._client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
 
     # --- callbacks ------------------------------------------------------------------------------
@@ -150,12 +157,34 @@ class EpisodeRecorder:
             self._twist.append(self._last_twist)
             self._people.append(ids, xy, v)
 
+    def _on_tracked(self, msg: People) -> None:
+        stamp = msg.header.stamp.to_sec()
+        frame = msg.header.frame_id.lstrip("/")
+        xy = np.array([[p.position.x, p.position.y] for p in msg.people], dtype=float).reshape(-1, 2)
+        if frame != "map" and len(xy):
+            try:
+                tf = self._tf.lookup_transform("map", frame, msg.header.stamp, rospy.Duration(0.2))
+            except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException) as exc:
+                rospy.logwarn_throttle(5.0, f"episode_recorder: no map -> '{frame}' at {stamp:.2f} s, tracked "
+                                            f"people not recorded: {exc}")
+                return
+            tr = tf.transform
+            yaw = yaw_from_quaternion(tr.rotation.x, tr.rotation.y, tr.rotation.z, tr.rotation.w)
+            c, s = math.cos(yaw), math.sin(yaw)
+            xy = np.stack([tr.translation.x + c * xy[:, 0] - s * xy[:, 1],
+                           tr.translation.y + s * xy[:, 0] + c * xy[:, 1]], axis=1)
+        with self._lock:
+            self._tracked_t.append(stamp)
+            self._tracked_xy.append(xy)
+
     def _reset_samples(self) -> None:
         with self._lock:
             self._t.clear()
             self._pose.clear()
             self._twist.clear()
             self._people = PeopleTable()
+            self._tracked_t.clear()
+            self._tracked_xy.clear()
 
     # --- episode ----------------------------------------------------------------------------------
     def wait_ready(self, timeout: float) -> bool:
@@ -221,12 +250,13 @@ class EpisodeRecorder:
                 cmd=np.array(self._cmd, dtype=float).reshape(-1, 2),
                 cycle_times=np.array(self._cycles, dtype=float),
                 collision_times=np.array(self._collision_times, dtype=float),
-                cmd_latencies=np.array(self._latencies, dtype=float))
+                cmd_latencies=np.array(self._latencies, dtype=float),
+                tracked_t=np.array(self._tracked_t, dtype=float), tracked_xy=padded_people(self._tracked_xy))
 
 
 def record_episode(scenario_path: str, seed: int, social: bool, use_tracker: bool, params: EvalParams,
                    cycle_time_topic: str = "", server_timeout: float = 60.0,
-                   latency_topic: str = "") -> Optional[EpisodeTrace]:
+                   latency_topic: str = "", tracked_topic: str = "") -> Optional[EpisodeTrace]:
     """Record one episode of the scenario in the running graph; None when the graph never got ready."""
     from social_sim.core.scenario import load_scenario  # ROS-free; imported here to keep the node light
 
@@ -234,7 +264,8 @@ def record_episode(scenario_path: str, seed: int, social: bool, use_tracker: boo
     if scenario.robot_goal is None:
         raise ParameterError(f"{scenario_path}: robot.goal: the scenario has no goal to drive to")
     time_limit = params.time_limit if params.time_limit > 0.0 else scenario.time_limit
-    recorder = EpisodeRecorder(scenario.robot_goal, time_limit, params, cycle_time_topic, latency_topic)
+    recorder = EpisodeRecorder(scenario.robot_goal, time_limit, params, cycle_time_topic, latency_topic,
+                               tracked_topic)
     if not recorder.wait_ready(server_timeout):
         rospy.logerr(f"episode_recorder: no move_base action server or no /clock within {server_timeout:.0f} s")
         return None
@@ -259,7 +290,8 @@ def main() -> None:
                                bool(rospy.get_param("~use_tracker", True)), params,
                                str(rospy.get_param("~cycle_time_topic", "")),
                                float(rospy.get_param("~server_timeout", 60.0)),
-                               str(rospy.get_param("~latency_topic", "")))
+                               str(rospy.get_param("~latency_topic", "")),
+                               str(rospy.get_param("~tracked_topic", "")))
     except KeyError as exc:
         rospy.logfatal(f"episode_recorder: missing private parameter {exc}")
         raise SystemExit(2)
