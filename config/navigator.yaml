@@ -142,7 +142,9 @@ DWASocialPlannerROS:
     # kappa: passing side, keep to the right of an oncoming person (walking against the robot's heading):
     # sum over the poses in front of the predicted person of max(0, passing_offset - offset to the person's
     # left) x dt (m*s), subtracted; normalised by max(largest, passing_offset x sim_time). Oncoming: walking
-    # at >= 0.3 m/s more than 120 deg against the robot's heading, ahead of it. >= 0, default 2.5, 0 = off.
+    # at >= 0.3 m/s more than 120 deg against the robot's heading, ahead of it. Where the costmap leaves
+    # no room on the person's left (body_radius + predicted_social_margin + robot radius beside his line)
+    # but does on his right, his right is asked for instead. >= 0, default 2.5, 0 = off.
     scale: 2.5
     # Wanted lateral offset of the robot centre to the left of an oncoming person (the robot's right side
     # when they face each other). m, (0, 10], default 1.0.

@@ -14,8 +14,8 @@ constexpr double kOncomingCos = -0.5;  // cos 120 deg: the person walks against 
 // m/s: slower people (a standing person whose track velocity jitters) are not oncoming walkers
 constexpr double kMinOncomingSpeed = 0.3;
 
-// m: is there `needed` room beside the person's line at `from`, along the unit normal (nx, ny)? The robot
-// centre stepped outwards a cell at a time (heading `theta`) must not collide anywhere on the way.
+// Is there `needed` (m) of room beside the person's line at (x, y), along the unit normal (nx, ny)? The
+// robot centre stepped outwards a cell at a time (heading `theta`) must not collide anywhere on the way.
 bool roomBeside(const dwa_social::core::CostmapView& view, double x, double y, double nx, double ny, double theta,
                 double needed)
 {
