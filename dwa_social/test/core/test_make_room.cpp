@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dwa_social/core/make_room.h"
+#include "test_grid.h"
 
 using namespace dwa_social::core;
 namespace sl = social_layer::core;
@@ -14,32 +15,7 @@ namespace sl = social_layer::core;
 namespace
 {
 // 8 x 8 m at 0.05 m, origin (-4, -4), free unless painted.
-struct Grid
-{
-  std::vector<std::uint8_t> cells = std::vector<std::uint8_t>(160 * 160, 0);
-  sl::GridView view()
-  {
-    sl::GridView g;
-    g.data = cells.data();
-    g.size_x = g.size_y = 160;
-    g.resolution = 0.05;
-    g.origin_x = g.origin_y = -4.0;
-    return g;
-  }
-  // Cells whose centre lies in the box get `cost`.
-  void paint(double x0, double y0, double x1, double y1, std::uint8_t cost)
-  {
-    const sl::GridView g = view();
-    for (unsigned j = 0; j < g.size_y; ++j)
-      for (unsigned i = 0; i < g.size_x; ++i)
-      {
-        double x, y;
-        g.mapToWorld(static_cast<int>(i), static_cast<int>(j), x, y);
-        if (x >= x0 && x <= x1 && y >= y0 && y <= y1)
-          cells[g.index(i, j)] = cost;
-      }
-  }
-};
+using Grid = dwa_social::test::TestGrid;
 
 PredictedPerson person(double x, double y, double vx = 0.0, double vy = 0.0, double age = 0.0)
 {

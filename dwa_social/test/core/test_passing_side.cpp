@@ -8,6 +8,7 @@
 
 #include "dwa_social/critics/passing_side.h"
 #include "people_critic_fixture.h"
+#include "test_grid.h"
 #include "social_layer/core/footprint.h"
 
 using namespace dwa_social;
@@ -34,31 +35,14 @@ struct Fixture : test::PeopleCriticFixture
 
 // A corridor along x in an 8 x 8 m grid (0.05 m, origin (-4, -4)): walls (254) beyond +-half_width, the
 // inflation's inscribed band (253) 0.2 m inside them, as the navigator's local costmap has them.
-struct Corridor
+struct Corridor : test::TestGrid
 {
-  std::vector<std::uint8_t> cells = std::vector<std::uint8_t>(160 * 160, 0);
   explicit Corridor(double half_width)
   {
-    const sl::GridView g = view();
-    for (unsigned j = 0; j < g.size_y; ++j)
-      for (unsigned i = 0; i < g.size_x; ++i)
-      {
-        double x, y;
-        g.mapToWorld(static_cast<int>(i), static_cast<int>(j), x, y);
-        if (std::fabs(y) >= half_width)
-          cells[g.index(i, j)] = 254;
-        else if (std::fabs(y) >= half_width - 0.2)
-          cells[g.index(i, j)] = 253;
-      }
-  }
-  sl::GridView view()
-  {
-    sl::GridView g;
-    g.data = cells.data();
-    g.size_x = g.size_y = 160;
-    g.resolution = 0.05;
-    g.origin_x = g.origin_y = -4.0;
-    return g;
+    paint(-4.0, half_width - 0.2, 4.0, 4.0, 253);
+    paint(-4.0, -4.0, 4.0, -(half_width - 0.2), 253);
+    paint(-4.0, half_width, 4.0, 4.0, 254);
+    paint(-4.0, -4.0, 4.0, -half_width, 254);
   }
 };
 }  // namespace
