@@ -23,6 +23,14 @@ def yaw_from_quaternion(x: float, y: float, z: float, w: float) -> float:
     return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
 
 
+def transform_points_2d(xy, x: float, y: float, yaw: float) -> np.ndarray:
+    """Planar points (N, 2) given in a frame at (x, y, yaw) in the parent frame, expressed in the parent
+    (rotate by yaw, then translate); (0, 2) for no points."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.stack([x + c * xy[:, 0] - s * xy[:, 1], y + s * xy[:, 0] + c * xy[:, 1]], axis=1)
+
+
 def quaternion_from_yaw_pitch_roll(yaw: float, pitch: float, roll: float) -> Quaternion:
     """(x, y, z, w) of the intrinsic z-y'-x'' rotation (yaw about z, then pitch, then roll), rad."""
     cy, sy = math.cos(0.5 * yaw), math.sin(0.5 * yaw)

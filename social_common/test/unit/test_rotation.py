@@ -44,3 +44,11 @@ def test_yaw_of_a_tilted_frame_is_the_heading_of_its_x_axis():
 
 def test_matrix_normalises_the_quaternion():
     np.testing.assert_allclose(quaternion_to_matrix([0.0, 0.0, 0.0, 3.0]), np.eye(3))
+
+
+def test_transform_points_2d_rotates_then_translates():
+    from social_common.rotation import transform_points_2d
+    # A point 1 m ahead of a frame at (2, 3) facing +y is at (2, 4); one 1 m to its left at (1, 3).
+    out = transform_points_2d([[1.0, 0.0], [0.0, 1.0]], 2.0, 3.0, math.pi / 2)
+    np.testing.assert_allclose(out, [[2.0, 4.0], [1.0, 3.0]], atol=1e-12)
+    assert transform_points_2d(np.zeros((0, 2)), 1.0, 1.0, 0.3).shape == (0, 2)

@@ -34,7 +34,7 @@ from std_msgs.msg import Float64, UInt32
 
 from human_tracker.msg import People
 from social_common.params import ParameterError
-from social_common.rotation import quaternion_from_yaw, yaw_from_quaternion
+from social_common.rotation import quaternion_from_yaw, transform_points_2d, yaw_from_quaternion
 from social_eval.core.episode import (END_ABORTED, END_COLLISION, END_GOAL, END_SHUTDOWN, END_TIME_LIMIT,
                                       EpisodeInfo, EpisodeTrace, PeopleTable, padded_people)
 from social_eval.core.eval_params import EvalParams, load_eval_params
@@ -169,10 +169,8 @@ class EpisodeRecorder:
                                             f"people not recorded: {exc}")
                 return
             tr = tf.transform
-            yaw = yaw_from_quaternion(tr.rotation.x, tr.rotation.y, tr.rotation.z, tr.rotation.w)
-            c, s = math.cos(yaw), math.sin(yaw)
-            xy = np.stack([tr.translation.x + c * xy[:, 0] - s * xy[:, 1],
-                           tr.translation.y + s * xy[:, 0] + c * xy[:, 1]], axis=1)
+            xy = transform_points_2d(xy, tr.translation.x, tr.translation.y,
+                                     yaw_from_quaternion(tr.rotation.x, tr.rotation.y, tr.rotation.z, tr.rotation.w))
         with self._lock:
             self._tracked_t.append(stamp)
             self._tracked_xy.append(xy)
