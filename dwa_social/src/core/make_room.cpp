@@ -71,11 +71,14 @@ std::optional<Pose2> makeRoomTarget(const Pose2& robot, const std::vector<Predic
   const Point* closest = nullptr;
   double d0 = std::numeric_limits<double>::infinity();
   for (const Point& p : now)
-    if (std::hypot(p.x - robot.x, p.y - robot.y) < d0)
+  {
+    const double d = std::hypot(p.x - robot.x, p.y - robot.y);
+    if (d < d0)
     {
-      d0 = std::hypot(p.x - robot.x, p.y - robot.y);
+      d0 = d;
       closest = &p;
     }
+  }
   if (!(d0 < params.distance))
     return fail("nobody within make_room_distance");
   // Away from the nearest person (a person exactly on the robot's centre: straight back).

@@ -384,8 +384,7 @@ int Planner::evasiveCandidate(const Pose2& robot, int best, double& kept_distanc
   if (!params_.evade_people || people_.empty() || params_.weights.predicted_social <= 0.0 || candidate_count_ == 0)
     return -1;
   const double horizon = params_.prediction.horizon;
-  const double reach = params_.prediction.personal_space.body_radius + params_.prediction.margin +
-                       view_.footprint().circumscribed_radius;
+  const double reach = params_.prediction.tooCloseDistance(view_.footprint().circumscribed_radius);
   const Trajectory& any = candidates_[0];
   // Past the rollout, each trajectory going on straight (evasion.h; 0 = the rollout only).
   const double look_ahead = params_.evasion_look_ahead;

@@ -62,8 +62,8 @@ void PassingSideCritic::prepare(const core::CriticContext& ctx)
     if (!against || !ahead)
       continue;
     const double reach = core::personalSpaceReach(p.state, ps, robot_radius);
-    const double needed = ps.body_radius + prediction_.margin + robot_radius;
-    people_.push_back(Person{ p.state, std::max(0.0, p.age), c, s, reach * reach, chooseSide(ctx, p.state, c, s, needed) });
+    people_.push_back(Person{ p.state, std::max(0.0, p.age), c, s, reach * reach,
+                              chooseSide(ctx, p.state, c, s, prediction_.tooCloseDistance(robot_radius)) });
   }
 }
 

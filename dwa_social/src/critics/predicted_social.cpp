@@ -26,7 +26,7 @@ void PredictedSocialCritic::prepare(const core::CriticContext& ctx)
 {
   people_.clear();
   robot_radius_ = ctx.view != nullptr ? ctx.view->footprint().circumscribed_radius : 0.0;
-  const double reject = space_.body_radius + params_.margin + robot_radius_;
+  const double reject = params_.tooCloseDistance(robot_radius_);
   reject_sq_ = reject * reject;
   if (weight() == 0.0 || ctx.people == nullptr)
     return;

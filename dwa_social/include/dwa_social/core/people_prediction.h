@@ -86,6 +86,10 @@ struct PredictionParams
       ps.velocity_scale = velocity_scale;
     return ps;
   }
+  //! m, the centre distance to a predicted person below which the robot passes too close: body_radius +
+  //! margin + the robot's circumscribed radius (predicted_social's rejection, the evasion's trigger, the
+  //! room the passing side needs beside a walker's line).
+  double tooCloseDistance(double robot_radius) const { return personal_space.body_radius + margin + robot_radius; }
 
   //! @throws std::invalid_argument naming the parameter.
   void validate() const;
