@@ -311,6 +311,19 @@ def test_crowd_hall_ranges():
     assert any(isinstance(wp, dict) for g in worlds("crowd_hall") for w in walkers(g) for wp in w["waypoints"])
 
 
+def test_crowd_hall_walkers_first_leg_keeps_away_from_the_robots_start():
+    # 1008 (the tuning crowd set) drew a walker whose first leg passed 0.37 m from the start: it walked
+    # into the robot 1.8 s after the goal, before the robot had moved.
+    from social_sim.core.geometry import point_segment_distances
+    for g in worlds("crowd_hall") + [generated("crowd_hall", 1008)]:
+        start = np.array(robot(g)[0][:2], float).reshape(1, 2)
+        for w in walkers(g):
+            first = w["waypoints"][0]
+            first = np.array(first["point"] if isinstance(first, dict) else first, float).reshape(1, 2)
+            d = point_segment_distances(start, np.array(w["start"], float).reshape(1, 2), first)[0, 0]
+            assert d >= 1.0 - TOL, (g.name, w["id"], d)
+
+
 def test_blocked_goal_ranges():
     kinds = set()
     for g in worlds("blocked_goal"):

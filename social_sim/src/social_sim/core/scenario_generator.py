@@ -503,6 +503,13 @@ def _crowd_hall(rng: np.random.Generator) -> _Draft:
         """``p`` is >= ``margin`` (m) outside every pillar's circumcircle."""
         return all(np.hypot(*(p - q)) >= qr + margin for q, qr in pillars)
 
+    def leg_away_from_start(a: np.ndarray, b: np.ndarray) -> bool:
+        """The straight walk a -> b keeps >= 1 m from the robot's start (the start-point rule, for a path).
+
+        A walker whose first leg crosses the start walks into the robot within a second or two, before it
+        has moved: that start is not free (2 of session 9's 5 held-out crowd failures were this)."""
+        return bool(point_segment_distances(s.reshape(1, 2), a.reshape(1, 2), b.reshape(1, 2))[0, 0] >= 1.0)
+
     def leg_clear(a: np.ndarray, b: np.ndarray) -> bool:
         """The straight walk a -> b keeps 0.35 m from every pillar's circumcircle."""
         if not pillars:
@@ -552,7 +559,8 @@ def _crowd_hall(rng: np.random.Generator) -> _Draft:
             for _ in range(k):
                 w = _sample_point(rng, free, lambda p, prev=prev: (
                     away_from_robot(p, 1.0) and clear_of_pillars(p, 0.6) and np.hypot(*(p - prev)) >= 2.0
-                    and all(np.hypot(*(p - q)) >= 0.8 for q in standers) and leg_clear(prev, p)), "a waypoint")
+                    and all(np.hypot(*(p - q)) >= 0.8 for q in standers) and leg_clear(prev, p)
+                    and (prev is not p0 or leg_away_from_start(p0, p))), "a waypoint")
                 wps.append(w)
                 prev = w
             if leg_clear(wps[-1], wps[0]) and np.hypot(*(wps[-1] - wps[0])) >= 2.0:
