@@ -90,7 +90,7 @@ const std::set<std::string>& plannerKeys()
   static const std::set<std::string> keys = [] {
     std::set<std::string> k = {
       "min_vel_x", "max_vel_x", "max_vel_theta", "acc_lim_x", "acc_lim_theta", "decel_lim_x", "decel_lim_theta",
-      "sim_time", "sim_granularity", "angular_sim_granularity", "vx_samples", "vth_samples", "xy_goal_tolerance",
+      "sim_time", "sim_granularity", "angular_sim_granularity", "time_granularity", "vx_samples", "vth_samples", "xy_goal_tolerance",
       "yaw_goal_tolerance", "latch_xy_goal_tolerance", "rotate_gain", "clearance_max", "unknown_is_lethal",
       "prediction_horizon", "predicted_social_margin", "yield_distance",
       "jerk_lim_theta", "command_hysteresis", "evasion_look_ahead", "stall_time", "stall_relax_factor", "stall_min_scale", "stall_resume_distance",
@@ -124,6 +124,7 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   r.sim_time = sp::getDouble(nh, "sim_time", r.sim_time);
   r.sim_granularity = sp::getDouble(nh, "sim_granularity", r.sim_granularity);
   r.angular_sim_granularity = sp::getDouble(nh, "angular_sim_granularity", r.angular_sim_granularity);
+  r.time_granularity = sp::getDouble(nh, "time_granularity", r.time_granularity);
   p.vx_samples = sp::getInt(nh, "vx_samples", p.vx_samples);
   p.vth_samples = sp::getInt(nh, "vth_samples", p.vth_samples);
   p.critics = getStringList(nh, "critics", p.critics);

@@ -81,6 +81,7 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "sim_time", d.rollout.sim_time },
     { "sim_granularity", d.rollout.sim_granularity },
     { "angular_sim_granularity", d.rollout.angular_sim_granularity },
+    { "time_granularity", d.rollout.time_granularity },
     { "vx_samples", d.vx_samples },
     { "vth_samples", d.vth_samples },
     { "heading/scale", d.weights.heading },

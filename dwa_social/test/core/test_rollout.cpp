@@ -13,6 +13,7 @@ TEST(Rollout, StraightLineAdvancesVTimesSimTime)
   RolloutParams p;
   p.sim_time = 2.0;
   p.sim_granularity = 0.1;
+  p.time_granularity = 0.0;  // distance only
   Trajectory t;
   rollout(Pose2{ 1.0, 2.0, M_PI / 2 }, 0.5, 0.0, p, t);
   ASSERT_EQ(t.poses.size(), 11u);  // 0.5 * 2 / 0.1 = 10 steps
@@ -29,6 +30,7 @@ TEST(Rollout, FollowsThePapersEulerStepExactly)
   p.sim_time = 0.3;
   p.sim_granularity = 0.1;
   p.angular_sim_granularity = 10.0;
+  p.time_granularity = 0.0;
   Trajectory t;
   rollout(Pose2{ 0.0, 0.0, 0.0 }, 1.0, 1.0, p, t);
   ASSERT_EQ(t.poses.size(), 4u);  // 0.3 m / 0.1 m = 3 steps of dt = 0.1
@@ -65,12 +67,32 @@ TEST(Rollout, RotationInPlaceIsLimitedByAngularGranularity)
   RolloutParams p;
   p.sim_time = 1.0;
   p.angular_sim_granularity = 0.1;
+  p.time_granularity = 0.0;
   EXPECT_EQ(rolloutSteps(0.0, 1.0, p), 10);
   EXPECT_EQ(rolloutSteps(0.0, 0.0, p), 1);
   Trajectory t;
   rollout(Pose2{ 2.0, 2.0, 0.0 }, 0.0, -1.0, p, t);
   EXPECT_NEAR(t.poses.back().x, 2.0, 1e-12);
   EXPECT_NEAR(t.poses.back().theta, -1.0, 1e-12);
+}
+
+TEST(Rollout, TimeGranularityGivesStandingAndSlowTrajectoriesAPoseEveryStep)
+{
+  RolloutParams p;  // sim_time 1.7 s, 0.025 m, 0.1 rad
+  p.time_granularity = 0.1;
+  EXPECT_EQ(rolloutSteps(0.0, 0.0, p), 17);  // standing still: one pose at 1.7 s without it
+  EXPECT_EQ(rolloutSteps(0.05, 0.0, p), 17);  // 0.085 m: 4 poses by distance
+  EXPECT_EQ(rolloutSteps(0.5, 0.0, p), 34);  // by distance (0.85 m / 0.025 m) when that is finer
+  Trajectory t;
+  rollout(Pose2{ 1.0, 1.0, 0.0 }, 0.0, 0.0, p, t);
+  ASSERT_EQ(t.poses.size(), 18u);
+  EXPECT_NEAR(t.dt, 0.1, 1e-12);
+  EXPECT_NEAR(t.poses.back().x, 1.0, 1e-12);
+  EXPECT_NEAR(t.duration(), 1.7, 1e-12);
+  p.time_granularity = 0.0;
+  EXPECT_EQ(rolloutSteps(0.0, 0.0, p), 1);
+  p.time_granularity = -0.1;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
 }
 
 TEST(Rollout, BufferIsReusedAcrossCalls)

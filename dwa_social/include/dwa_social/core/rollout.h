@@ -15,6 +15,13 @@ struct RolloutParams
   double sim_time = 1.7;  // s, horizon, > 0
   double sim_granularity = 0.025;  // m, largest translation between poses, > 0
   double angular_sim_granularity = 0.1;  // rad, largest rotation between poses, > 0
+  //! s, largest time between poses (nav2 DWB's time_granularity), >= 0, 0 = off (base_local_planner's
+  //! distance and angle only, the default). Without it a slow or standing trajectory has few poses
+  //! (standing still: one, at sim_time), and the predicted_social critic does not see a walker predicted
+  //! to pass through the robot between two of them (the evasion samples there itself, evasion.h). 0.1 s
+  //! made the crowd tuning worlds worse (seeds 1 and 3, 24 worlds: 18 -> 14 successes, robot-caused
+  //! contacts 3 -> 6; dwa_social/README.md), so it is opt-in.
+  double time_granularity = 0.0;
   //! @throws std::invalid_argument naming the parameter.
   void validate() const;
 };
