@@ -80,7 +80,7 @@ DWASocialPlannerROS:
   # Largest time between simulated poses (nav2 DWB's time_granularity): a standing or slow trajectory
   # gets a pose every this many s, so predicted_social sees a walker passing through the robot between
   # two poses (standing still has one pose, at sim_time). s, >= 0, 0 = off (distance and angle only, as
-  # base_local_planner), default 0: 0.1 made the crowd tuning worlds worse (dwa_social/README.md).
+  # base_local_planner), default 0: 0.1 did not help on the crowd tuning worlds (dwa_social/README.md).
   time_granularity: 0.0
   # Samples of v across the window. count, [1, 1000], default 6. Live-tunable.
   vx_samples: 6

@@ -18,9 +18,9 @@ struct RolloutParams
   //! s, largest time between poses (nav2 DWB's time_granularity), >= 0, 0 = off (base_local_planner's
   //! distance and angle only, the default). Without it a slow or standing trajectory has few poses
   //! (standing still: one, at sim_time), and the predicted_social critic does not see a walker predicted
-  //! to pass through the robot between two of them (the evasion samples there itself, evasion.h). 0.1 s
-  //! made the crowd tuning worlds worse (seeds 1 and 3, 24 worlds: 18 -> 14 successes, robot-caused
-  //! contacts 3 -> 6; dwa_social/README.md), so it is opt-in.
+  //! to pass through the robot between two of them. 0.1 s did not help on the crowd tuning worlds
+  //! (seed 1 twice + seed 3, 36 episodes: 24 successes, 6 robot-caused contacts, against 27 and 4;
+  //! dwa_social/README.md), so it is opt-in.
   double time_granularity = 0.0;
   //! @throws std::invalid_argument naming the parameter.
   void validate() const;
