@@ -206,6 +206,16 @@ DWASocialPlannerROS:
   # 0 = the rollout only; default 3 (head_on tuning seeds 3 and 5: 24/24 against 19/24 with 0, the robot
   # steps aside instead of standing in an inattentive walker's line; see dwa_social/README.md).
   evasion_look_ahead: 3.0
+  # The evasion may also back away at up to this speed: a walker crossing just in front of a robot that
+  # stands or creeps, where every forward way out leads across his path. Reversing trajectories must be
+  # free of the footprint and admissible like the others (the 360 deg LiDAR sees behind). m/s, [0, 2],
+  # 0 = forward only; default 0; within the base's reverse limit (social_sim: 0.2).
+  evasion_reverse_speed: 0.0
+  # The evasion samples each trajectory's predicted distances at least this often, between rollout poses
+  # farther apart in time (standing still is one pose at sim_time: a walker crossing through the robot
+  # before then is missed). s, [0, 10], 0 = at the poses only; default 0 (0.1 on the crowd tuning worlds:
+  # more successes and fewer contacts, but more of them the robot's; see dwa_social/README.md).
+  evasion_time_step: 0.0
   # Stall relaxation: while following a plan the robot commanded |v| < 0.05 m/s for this long (standing
   # at the edge of a standing group's personal space, every forward trajectory costing more than it
   # earns), the weights of social, predicted_social and passing are scaled by stall_relax_factor, again

@@ -26,13 +26,28 @@ double nearestAt(const Pose2& q, double t, const std::vector<PredictedPerson>& p
 }  // namespace
 
 double minPredictedDistance(const Trajectory& traj, const std::vector<PredictedPerson>& people, double horizon,
-                            double look_ahead)
+                            double look_ahead, double max_time_step)
 {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < traj.poses.size(); ++k)
     best = std::min(best, nearestAt(traj.poses[k], traj.dt * static_cast<double>(k), people, horizon));
   if (traj.poses.empty() || !(traj.dt > 0.0))
     return best;
+  // Between poses farther apart in time than max_time_step (a slow or standing rollout without
+  // time_granularity), the robot moves little but a walker moves far: also sample there, interpolating.
+  if (max_time_step > 0.0 && traj.dt > max_time_step)
+  {
+    const int sub = static_cast<int>(std::ceil(traj.dt / max_time_step - 1e-9));
+    for (std::size_t k = 0; k + 1 < traj.poses.size(); ++k)
+      for (int j = 1; j < sub; ++j)
+      {
+        const double f = static_cast<double>(j) / static_cast<double>(sub);
+        const Pose2& a = traj.poses[k];
+        const Pose2& b = traj.poses[k + 1];
+        const Pose2 q{ a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.theta };
+        best = std::min(best, nearestAt(q, traj.dt * (static_cast<double>(k) + f), people, horizon));
+      }
+  }
   const Pose2& end = traj.poses.back();
   const double t_end = traj.duration();
   const double c = std::cos(end.theta), s = std::sin(end.theta);

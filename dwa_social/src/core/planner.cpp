@@ -45,6 +45,8 @@ namespace
 constexpr double kJerkMinSpeed = 0.1;
 //! m, an evasive trajectory must keep at least this much more predicted distance than the command it replaces.
 constexpr double kEvasionGain = 0.05;
+//! m/s, the slowest reversing sample of the evasion (slower is standing still, which it is compared with).
+constexpr double kReverseMinSpeed = 0.02;
 
 bool finitePose(const Pose2& p)
 {
@@ -345,7 +347,7 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
     best = evaluateWindow(robot, full);
   }
   double kept = 0.0;
-  const int evasive = evasiveCandidate(robot, best, kept);
+  const int evasive = evasiveCandidate(robot, v, w, best, kept);
   if (evasive >= 0)
   {
     PlanResult r;
@@ -354,7 +356,8 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
     r.w = candidates_[static_cast<std::size_t>(evasive)].w;
     r.best = evasive;
     std::ostringstream why;
-    why << "evading: a person is predicted to come within " << kept << " m of the robot otherwise";
+    why << (r.v < 0.0 ? "evading backwards" : "evading") << ": a person is predicted to come within " << kept
+        << " m of the robot otherwise";
     r.reason = why.str();
     scorer_.onCommand(robot, r.v, r.w);
     rememberCommand(true, r.w);
@@ -379,7 +382,7 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
   return r;
 }
 
-int Planner::evasiveCandidate(const Pose2& robot, int best, double& kept_distance) const
+int Planner::evasiveCandidate(const Pose2& robot, double v, double w, int best, double& kept_distance)
 {
   if (!params_.evade_people || people_.empty() || params_.weights.predicted_social <= 0.0 || candidate_count_ == 0)
     return -1;
@@ -389,7 +392,7 @@ int Planner::evasiveCandidate(const Pose2& robot, int best, double& kept_distanc
   // Past the rollout, each trajectory going on straight (evasion.h; 0 = the rollout only).
   const double look_ahead = params_.evasion_look_ahead;
   kept_distance = best >= 0 ? minPredictedDistance(candidates_[static_cast<std::size_t>(best)], people_, horizon,
-                                                   look_ahead)
+                                                   look_ahead, params_.evasion_time_step)
                             : minPredictedDistanceStanding(robot, std::max(any.duration(), look_ahead), any.dt,
                                                            people_, horizon);
   if (kept_distance > reach)
@@ -401,11 +404,64 @@ int Planner::evasiveCandidate(const Pose2& robot, int best, double& kept_distanc
     // only trajectories nothing but the prediction refused (no obstacle, admissible, no oscillation)
     if (table_.rejected(i) && std::string(table_.rejection(i).critic) != "predicted_social")
       continue;
-    const double d = minPredictedDistance(candidates_[i], people_, horizon, look_ahead);
+    const double d = minPredictedDistance(candidates_[i], people_, horizon, look_ahead, params_.evasion_time_step);
     if (d > pick_distance)
     {
       pick_distance = d;
       pick = static_cast<int>(i);
+    }
+  }
+  const int back = reverseEvasion(robot, v, w, pick_distance);
+  return back >= 0 ? back : pick;
+}
+
+int Planner::reverseEvasion(const Pose2& robot, double v, double w, double& pick_distance)
+{
+  if (params_.evasion_reverse_speed <= 0.0)
+    return -1;
+  KinematicLimits limits = params_.limits;
+  limits.min_vel_x = std::min(limits.min_vel_x, -params_.evasion_reverse_speed);
+  VelocityWindow win = dynamicWindow(limits, v, w, params_.control_period);
+  // Only the reversing part: the forward part was sampled already (and is all from a robot driving on).
+  win.v.min = std::max(win.v.min, -params_.evasion_reverse_speed);
+  win.v.max = std::min(win.v.max, -kReverseMinSpeed);
+  if (win.empty())
+    return -1;
+  const int nv = std::max(2, params_.vx_samples / 2), nw = params_.vth_samples;
+  const std::size_t first = candidate_count_;
+  const std::size_t n = first + static_cast<std::size_t>(nv) * static_cast<std::size_t>(nw);
+  if (candidates_.size() < n)
+  {
+    candidates_.resize(n);
+    stats_.resize(n);
+  }
+  const double horizon = params_.prediction.horizon;
+  int pick = -1;
+  std::size_t i = first;
+  for (int a = 0; a < nv; ++a)
+  {
+    const double vs = sample(win.v, nv, a);
+    for (int b = 0; b < nw; ++b, ++i)
+    {
+      const double ws = sample(win.w, nw, b);
+      Trajectory& traj = candidates_[i];
+      rollout(robot, vs, ws, params_.rollout, traj);
+      FootprintStats& st = stats_[i];
+      view_.evaluate(traj, st);
+      if (st.collision)
+        continue;
+      double free_distance = distanceToCollision(traj, st);
+      if (std::isfinite(free_distance))
+        free_distance -= std::fabs(vs) * params_.control_period;
+      if (!checkAdmissible(vs, ws, free_distance, limits).admissible)
+        continue;
+      const double d =
+          minPredictedDistance(traj, people_, horizon, params_.evasion_look_ahead, params_.evasion_time_step);
+      if (d > pick_distance)
+      {
+        pick_distance = d;
+        pick = static_cast<int>(i);
+      }
     }
   }
   return pick;

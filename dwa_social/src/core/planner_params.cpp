@@ -32,6 +32,10 @@ void PlannerParams::validate() const
   requireParam(jerk_lim_theta >= 0.0, "jerk_lim_theta", jerk_lim_theta, ">= 0 (rad/s^3)");
   requireParam(evasion_look_ahead >= 0.0 && evasion_look_ahead <= 60.0, "evasion_look_ahead", evasion_look_ahead,
                "in [0, 60] (s)");
+  requireParam(evasion_time_step >= 0.0 && evasion_time_step <= 10.0, "evasion_time_step", evasion_time_step,
+               "in [0, 10] (s)");
+  requireParam(evasion_reverse_speed >= 0.0 && evasion_reverse_speed <= 2.0, "evasion_reverse_speed",
+               evasion_reverse_speed, "in [0, 2] (m/s)");
   requireParam(command_hysteresis >= 0.0 && std::isfinite(command_hysteresis), "command_hysteresis",
                command_hysteresis, ">= 0 (objective units)");
   requireParam(goal.xy_goal_tolerance > 0.0, "xy_goal_tolerance", goal.xy_goal_tolerance, "> 0 (m)");

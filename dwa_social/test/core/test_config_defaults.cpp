@@ -112,6 +112,8 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "jerk_lim_theta", d.jerk_lim_theta },
     { "command_hysteresis", d.command_hysteresis },
     { "evasion_look_ahead", d.evasion_look_ahead },
+    { "evasion_reverse_speed", d.evasion_reverse_speed },
+    { "evasion_time_step", d.evasion_time_step },
     { "progress/scale", d.weights.progress },
     { "progress/norm_floor", d.progress_norm_floor },
     { "stall_time", d.stall.stall_time },

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "dwa_social/core/evasion.h"
+#include "dwa_social/core/rollout.h"
 
 using namespace dwa_social::core;
 namespace sl = social_layer::core;
@@ -57,4 +58,28 @@ TEST(Evasion, LookAheadContinuesTheTrajectoryStraightPastItsRollout)
   EXPECT_NEAR(minPredictedDistance(t, people, 3.0, 4.0), 4.0 - 1.06 * 3.0, 1e-9);
   // a look-ahead shorter than the rollout changes nothing
   EXPECT_NEAR(minPredictedDistance(t, people, 5.0, 1.0), 4.0 - 1.06 * 1.7, 1e-9);
+}
+
+TEST(Evasion, AStandingRolloutSeesAWalkerCrossingThroughTheRobotBetweenItsPoses)
+{
+  // crowd tuning set: a walker crosses 0.4 m in front of a standing robot 1 s from now. With distance and
+  // angle granularity alone the standing rollout is one pose at 1.7 s, when the walker is 0.8 m away
+  // again; evasion_time_step 0.1 s samples between the poses (and time_granularity gives the rollout
+  // those poses itself).
+  const std::vector<PredictedPerson> people{ PredictedPerson{ sl::PersonState{ 0.4, 1.0, 0.0, -1.0 }, 0.0 } };
+  RolloutParams coarse;  // distance and angle only (the default)
+  Trajectory standing;
+  rollout(Pose2{}, 0.0, 0.0, coarse, standing);
+  ASSERT_EQ(standing.poses.size(), 2u);
+  EXPECT_GT(minPredictedDistance(standing, people, 3.0), 0.8);  // the poses only
+  EXPECT_NEAR(minPredictedDistance(standing, people, 3.0, 0.0, 0.1), 0.4, 1e-9);
+  RolloutParams fine;
+  fine.time_granularity = 0.1;
+  rollout(Pose2{}, 0.0, 0.0, fine, standing);
+  ASSERT_EQ(standing.poses.size(), 18u);
+  EXPECT_NEAR(minPredictedDistance(standing, people, 3.0), 0.4, 1e-9);
+  // creeping at 0.05 m/s (4 poses by distance): the pass 1 s ahead is sampled too
+  rollout(Pose2{}, 0.05, 0.0, coarse, standing);
+  ASSERT_EQ(standing.poses.size(), 5u);
+  EXPECT_LT(minPredictedDistance(standing, people, 3.0, 0.0, 0.1), 0.36 + 1e-9);
 }

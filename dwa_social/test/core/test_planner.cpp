@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "dwa_social/core/planner.h"
@@ -160,6 +161,39 @@ TEST(Planner, PersonWalkingIntoAStoppedRobotLeavesStoppingAdmissible)
       ++admissible_still;
   EXPECT_GT(admissible_still, 0u);
   EXPECT_LT(admissible_moving, planner.candidateCount() - admissible_still);
+}
+
+// crowd_hall_1003 (crowd tuning set): a walker crosses 0.4 m in front of a robot that stands still. Every
+// forward way out leads across his path; standing keeps 0.4 m, inside the rejection distance. With
+// evasion_reverse_speed the evasion backs away - unless something is behind the robot.
+TEST(Planner, ReverseEvasionBacksAwayFromAWalkerCrossingJustAhead)
+{
+  const PredictedPerson walker{ social_layer::core::PersonState{ 1.4, 3.5, 0.0, -1.0 }, 0.0 };
+  const Pose2 robot{ 1.0, 2.5, 0.0 };
+  const auto plan = [&](double reverse_speed, bool wall_behind) {
+    Costmap m(100, 100, 0.05, 0.0, 0.0, costs::FREE_SPACE);
+    if (wall_behind)
+    {
+      // a wall 0.05 m behind the robot's back, inflated by the robot radius as a costmap does
+      fillRect(m, 0.0, 0.0, 0.95, 5.0, costs::INSCRIBED_INFLATED_OBSTACLE);
+      fillRect(m, 0.0, 0.0, 0.75, 5.0, costs::LETHAL_OBSTACLE);
+    }
+    PlannerParams p = params();
+    p.evasion_reverse_speed = reverse_speed;
+    p.evasion_time_step = 0.1;  // the standing rollout is one pose at 1.7 s, after the walker has passed
+    Planner planner = makePlanner(p);
+    planner.setGoal(Pose2{ 4.5, 2.5, 0.0 });
+    planner.setPeople({ walker });
+    return planner.computeVelocityCommands(robot, 0.0, 0.0, m.view());
+  };
+  const PlanResult forward_only = plan(0.0, false), reversing = plan(0.2, false), walled = plan(0.2, true);
+  std::printf("status %s w %.2f; forward only: v %.2f (%s); reverse 0.2: v %.2f (%s); wall behind: v %.2f (%s)\n", toString(reversing.status), reversing.w, forward_only.v,
+              forward_only.reason.c_str(), reversing.v, reversing.reason.c_str(), walled.v, walled.reason.c_str());
+  EXPECT_GE(forward_only.v, 0.0);
+  EXPECT_LT(reversing.v, 0.0);
+  EXPECT_GE(reversing.v, -0.2);
+  EXPECT_NE(reversing.reason.find("evading backwards"), std::string::npos) << reversing.reason;
+  EXPECT_GE(walled.v, 0.0) << "reversed into the wall behind: " << walled.reason;
 }
 
 TEST(Planner, FastTowardsAnObstacleBeyondTheHorizonIsNotAdmissible)

@@ -24,11 +24,14 @@ namespace core
 {
 //! Smallest centre distance (m) between the trajectory's poses (pose k at k dt s) and every person
 //! extrapolated to that time (age + k dt <= horizon); +inf when nothing is in range of the horizon.
+//! `max_time_step` (s) > 0: poses farther apart in time (a standing or slow rollout without
+//! time_granularity) are interpolated at least that often, so a walker crossing through a standing robot
+//! between two poses is not missed; 0 = the poses only.
 //! `look_ahead` (s): past its last pose the trajectory goes on straight at its speed v, every dt, until
 //! this time (the robot keeps going; a walker closing from behind at 1 m/s more than the robot is seen
 //! 3 s before contact instead of the rollout's 1.7 s, early enough to step aside); 0 = the poses only.
 double minPredictedDistance(const Trajectory& traj, const std::vector<PredictedPerson>& people, double horizon,
-                            double look_ahead = 0.0);
+                            double look_ahead = 0.0, double max_time_step = 0.0);
 
 //! The same for a robot standing at `pose` for `duration` s sampled every `dt` s.
 double minPredictedDistanceStanding(const Pose2& pose, double duration, double dt,

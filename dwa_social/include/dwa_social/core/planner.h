@@ -104,7 +104,13 @@ private:
   bool blockedByPeople(const Pose2& robot) const;
   //! Evasion (evasion.h): the candidate to take instead of `best` (-1: keep `best`) when what `best`
   //! (or standing still, best < 0) does lets a predicted person come within the rejection distance.
-  int evasiveCandidate(const Pose2& robot, int best, double& kept_distance) const;
+  //! Candidates past candidateCount() in candidates() are the reversing ones it rolled out.
+  int evasiveCandidate(const Pose2& robot, double v, double w, int best, double& kept_distance);
+  //! The evasion's reversing candidates (evasion_reverse_speed > 0): the reversing part of V_d from (v, w),
+  //! appended to candidates_ after candidate_count_; each must be free of the footprint and admissible.
+  //! Returns the index of the one keeping the largest predicted distance above `pick_distance` (which it
+  //! raises to that distance), or -1.
+  int reverseEvasion(const Pose2& robot, double v, double w, double& pick_distance);
   //! Roll out, check and score every (v, w) sample of `win`; returns the best index (or -1).
   int evaluateWindow(const Pose2& robot, const VelocityWindow& win);
   //! Remember the command sent (the jerk window's memory); `following` false forgets it.

@@ -83,6 +83,16 @@ struct PlannerParams
   //! (sim_time), >= 0. Default 3 s since session 9: with walkers left to the prediction a standing robot
   //! stepped aside for an inattentive walker in time (head_on seeds 3 and 5: 24/24 against 19/24).
   double evasion_look_ahead = 3.0;
+  //! m/s, the evasion may also back away at up to this speed (a walker turning into a robot that stands
+  //! or creeps forward, where every forward way out leads across his path); the reversing trajectories
+  //! must be free of the footprint and admissible like any other. 0 = forward only, >= 0; within the
+  //! base's own reverse limit.
+  double evasion_reverse_speed = 0.0;
+  //! s, the evasion samples each trajectory's predicted distances at least this often, interpolating
+  //! between rollout poses farther apart (standing still is one pose at sim_time, so a walker crossing
+  //! through the robot before it is missed); 0 = at the poses only. Opt-in: on the crowd tuning worlds
+  //! 0.1 s gave more successes and fewer contacts but more of them the robot's (dwa_social/README.md).
+  double evasion_time_step = 0.0;
   //! Relaxing the social critics' weights when the robot stands still while following (stall_relaxation.h).
   StallRelaxationParams stall;
   PredictionParams prediction;  // predictive social critic (personal_space: the social layer's values)
