@@ -443,20 +443,11 @@ int Planner::reverseEvasion(const Pose2& robot, double v, double w, double& pick
     const double vs = sample(win.v, nv, a);
     for (int b = 0; b < nw; ++b, ++i)
     {
-      const double ws = sample(win.w, nw, b);
-      Trajectory& traj = candidates_[i];
-      rollout(robot, vs, ws, params_.rollout, traj);
-      FootprintStats& st = stats_[i];
-      view_.evaluate(traj, st);
-      if (st.collision)
+      Rejection why;
+      if (!checkedRollout(robot, vs, sample(win.w, nw, b), limits, candidates_[i], stats_[i], why))
         continue;
-      double free_distance = distanceToCollision(traj, st);
-      if (std::isfinite(free_distance))
-        free_distance -= std::fabs(vs) * params_.control_period;
-      if (!checkAdmissible(vs, ws, free_distance, limits).admissible)
-        continue;
-      const double d =
-          minPredictedDistance(traj, people_, horizon, params_.evasion_look_ahead, params_.evasion_time_step);
+      const double d = minPredictedDistance(candidates_[i], people_, horizon, params_.evasion_look_ahead,
+                                            params_.evasion_time_step);
       if (d > pick_distance)
       {
         pick_distance = d;
@@ -465,6 +456,30 @@ int Planner::reverseEvasion(const Pose2& robot, double v, double w, double& pick
     }
   }
   return pick;
+}
+
+bool Planner::checkedRollout(const Pose2& robot, double v, double w, const KinematicLimits& limits, Trajectory& traj,
+                             FootprintStats& stats, Rejection& why) const
+{
+  rollout(robot, v, w, params_.rollout, traj);
+  view_.evaluate(traj, stats);
+  if (stats.collision)
+  {
+    why = Rejection{ "footprint", collisionReason(stats.collision_cost), stats.collision_distance };
+    return false;
+  }
+  // V_a: the command runs for a control period before the next cycle can brake, so the free distance
+  // left for braking is the distance to the collision minus |v| x control_period.
+  double free_distance = distanceToCollision(traj, stats);
+  if (std::isfinite(free_distance))
+    free_distance -= std::fabs(v) * params_.control_period;
+  const Admissibility adm = checkAdmissible(v, w, free_distance, limits);
+  if (!adm.admissible)
+  {
+    why = Rejection{ "admissible_velocities", adm.reason, adm.max_v };
+    return false;
+  }
+  return true;
 }
 
 int Planner::evaluateWindow(const Pose2& robot, const VelocityWindow& win)
@@ -487,27 +502,13 @@ int Planner::evaluateWindow(const Pose2& robot, const VelocityWindow& win)
     for (int b = 0; b < nw; ++b, ++i)
     {
       const double ws = w_samples_[static_cast<std::size_t>(b)];
-      Trajectory& traj = candidates_[i];
-      rollout(robot, vs, ws, params_.rollout, traj);
-      FootprintStats& st = stats_[i];
-      view_.evaluate(traj, st);
-      if (st.collision)
+      Rejection why;
+      if (!checkedRollout(robot, vs, ws, params_.limits, candidates_[i], stats_[i], why))
       {
-        table_.reject(i, Rejection{ "footprint", collisionReason(st.collision_cost), st.collision_distance });
+        table_.reject(i, why);
         continue;
       }
-      // V_a: the command runs for a control period before the next cycle can brake, so the free distance
-      // left for braking is the distance to the collision minus |v| x control_period.
-      double free_distance = distanceToCollision(traj, st);
-      if (std::isfinite(free_distance))
-        free_distance -= std::fabs(vs) * params_.control_period;
-      const Admissibility adm = checkAdmissible(vs, ws, free_distance, params_.limits);
-      if (!adm.admissible)
-      {
-        table_.reject(i, Rejection{ "admissible_velocities", adm.reason, adm.max_v });
-        continue;
-      }
-      scorer_.scoreCandidate(i, traj, st, table_);
+      scorer_.scoreCandidate(i, candidates_[i], stats_[i], table_);
     }
   }
   scorer_.finalise(table_);

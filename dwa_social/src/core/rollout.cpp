@@ -22,7 +22,8 @@ int rolloutSteps(double v, double w, const RolloutParams& params)
 {
   const double by_dist = std::ceil(std::fabs(v) * params.sim_time / params.sim_granularity);
   const double by_angle = std::ceil(std::fabs(w) * params.sim_time / params.angular_sim_granularity);
-  const double by_time = params.time_granularity > 0.0 ? std::ceil(params.sim_time / params.time_granularity - 1e-9) : 1.0;
+  const double by_time =
+      params.time_granularity > 0.0 ? std::ceil(params.sim_time / params.time_granularity - 1e-9) : 1.0;
   const double steps = std::max({ 1.0, by_dist, by_angle, by_time });
   return static_cast<int>(std::min(steps, 10000.0));
 }

@@ -10,7 +10,10 @@
 // nothing but predicted_social (never one that touches an obstacle, is inadmissible or reverses
 // against the oscillation guard), the one that keeps the largest predicted distance to everybody -
 // if it keeps clearly more than standing still. People who yield get the same room as before: a person
-// predicted to stop short of the robot does not trigger it.
+// predicted to stop short of the robot does not trigger it. Opt-in (PlannerParams): with
+// evasion_reverse_speed > 0 the reversing part of V_d is rolled out too (footprint and V_a checked as
+// for any trajectory) and may win the same comparison; evasion_time_step samples the predicted distances
+// between rollout poses, which a standing rollout (one pose at sim_time) otherwise skips.
 #pragma once
 
 #include <vector>

@@ -111,6 +111,10 @@ private:
   //! Returns the index of the one keeping the largest predicted distance above `pick_distance` (which it
   //! raises to that distance), or -1.
   int reverseEvasion(const Pose2& robot, double v, double w, double& pick_distance);
+  //! Roll out (v, w) from `robot` into `traj` / `stats` and check it: the footprint against the costmap,
+  //! then V_a (braking before the collision) under `limits`. False with `why` set when it fails.
+  bool checkedRollout(const Pose2& robot, double v, double w, const KinematicLimits& limits, Trajectory& traj,
+                      FootprintStats& stats, Rejection& why) const;
   //! Roll out, check and score every (v, w) sample of `win`; returns the best index (or -1).
   int evaluateWindow(const Pose2& robot, const VelocityWindow& win);
   //! Remember the command sent (the jerk window's memory); `following` false forgets it.
