@@ -116,6 +116,18 @@ def test_jerk_of_a_quadratic_speed_profile_is_its_second_derivative():
     assert math.isnan(rms_second_derivative(t[:2], t[:2]))
 
 
+def test_jerk_of_a_smooth_swerve_held_at_the_control_rate_is_mostly_the_staircase():
+    # What the suite's angular jerk measures (README, "what still fails"): a smooth swerve (0.4 rad/s
+    # sine over 3 s), sampled at the simulator's 0.05 s step. Commanded at 10 Hz, each command held for
+    # two steps, it reads ~17 rad/s^3; the same swerve as a continuous profile reads ~1.8.
+    t = np.arange(0.0, 6.0, 0.05)
+    held = np.floor(t * 10.0 + 1e-9) / 10.0
+    swerve = lambda x: 0.4 * np.sin(2.0 * np.pi * x / 3.0) * (x < 3.0)
+    smooth, stairs = rms_second_derivative(t, swerve(t)), rms_second_derivative(t, swerve(held))
+    assert 1.5 < smooth < 2.1
+    assert 14.0 < stairs < 20.0
+
+
 def test_sign_flips_ignore_the_deadband_and_nan():
     assert sign_flips(np.array([0.3, 0.01, -0.02, 0.2, -0.4, np.nan, -0.3, 0.5]), 0.05) == 2
     assert sign_flips(np.array([]), 0.05) == 0
