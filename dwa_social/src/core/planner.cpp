@@ -417,13 +417,13 @@ int Planner::evasiveCandidate(const Pose2& robot, double v, double w, int best, 
 
 int Planner::reverseEvasion(const Pose2& robot, double v, double w, double& pick_distance)
 {
-  if (params_.evasion_reverse_speed <= 0.0)
+  // With min_vel_x < 0 the window itself samples reversing, and the evasion has judged those already.
+  if (params_.evasion_reverse_speed <= 0.0 || params_.limits.min_vel_x < 0.0)
     return -1;
   KinematicLimits limits = params_.limits;
-  limits.min_vel_x = std::min(limits.min_vel_x, -params_.evasion_reverse_speed);
+  limits.min_vel_x = -params_.evasion_reverse_speed;
   VelocityWindow win = dynamicWindow(limits, v, w, params_.control_period);
   // Only the reversing part: the forward part was sampled already (and is all from a robot driving on).
-  win.v.min = std::max(win.v.min, -params_.evasion_reverse_speed);
   win.v.max = std::min(win.v.max, -kReverseMinSpeed);
   if (win.empty())
     return -1;

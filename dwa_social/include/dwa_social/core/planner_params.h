@@ -86,7 +86,7 @@ struct PlannerParams
   //! m/s, the evasion may also back away at up to this speed (a walker turning into a robot that stands
   //! or creeps forward, where every forward way out leads across his path); the reversing trajectories
   //! must be free of the footprint and admissible like any other. 0 = forward only, >= 0; within the
-  //! base's own reverse limit.
+  //! base's own reverse limit. Not used when min_vel_x < 0 (the window samples reversing itself).
   double evasion_reverse_speed = 0.0;
   //! s, the evasion samples each trajectory's predicted distances at least this often, interpolating
   //! between rollout poses farther apart (standing still is one pose at sim_time, so a walker crossing
