@@ -55,6 +55,8 @@ Navigator::Navigator(ros::NodeHandle nh, ros::NodeHandle private_nh)
 {
   params_ = ros_glue::loadNavigatorParams(pnh_);
   replan_policy_.hysteresis = params_.replan_hysteresis;
+  smoother_ = std::make_unique<core::CommandSmoother>(
+      core::smoothingSubsteps(params_.controller_frequency, params_.smoothing_frequency));
   core::SupervisorParams supervisor;
   supervisor.planner_frequency = params_.planner_frequency;
   supervisor.planner_patience = params_.planner_patience;
@@ -332,17 +334,37 @@ bool Navigator::globalPlanBlocked()
   return global_planner_->isBlocked(global_costmap_->layeredCostmap().costmap().view(), global_path_, from);
 }
 
-void Navigator::publishCommand(double v, double w)
+namespace
+{
+geometry_msgs::Twist toTwist(const core::VelocityCommand& c)
 {
   geometry_msgs::Twist cmd;
-  cmd.linear.x = v;
-  cmd.angular.z = w;
-  cmd_pub_.publish(cmd);
+  cmd.linear.x = c.v;
+  cmd.angular.z = c.w;
+  return cmd;
+}
+}  // namespace
+
+void Navigator::publishCommand(double v, double w)
+{
+  if (!smoother_->setTarget(v, w))
+  {
+    ROS_ERROR_THROTTLE(1.0, "navigator: non-finite command (v=%f, w=%f) not published; robot stopped", v, w);
+    publishZero();
+    return;
+  }
+  cmd_pub_.publish(toTwist(smoother_->next()));
+}
+
+void Navigator::publishSmoothed()
+{
+  cmd_pub_.publish(toTwist(smoother_->next()));
 }
 
 void Navigator::publishZero()
 {
-  publishCommand(0.0, 0.0);
+  smoother_->stop();
+  cmd_pub_.publish(toTwist(smoother_->last()));
 }
 
 void Navigator::publishCommandLatency()
@@ -461,7 +483,10 @@ void Navigator::execute(const move_base_msgs::MoveBaseGoalConstPtr& goal_msg)
   global_path_.clear();
   core::NavigationSupervisor& sup = *supervisor_;
   sup.start(ros::Time::now().toSec());
-  ros::Rate rate(params_.controller_frequency);
+  // The loop runs once per control period; between two cycles the smoother's substeps are published at
+  // smoothing_frequency (with substeps = 1 this is the control rate and the command is held).
+  ros::Rate rate(params_.controller_frequency * smoother_->substeps());
+  smoother_->stop();
   while (nh_.ok())
   {
     if (server_->isPreemptRequested())
@@ -565,6 +590,11 @@ void Navigator::execute(const move_base_msgs::MoveBaseGoalConstPtr& goal_msg)
     move_base_msgs::MoveBaseFeedback feedback;
     if (global_costmap_->getRobotPose(feedback.base_position))
       server_->publishFeedback(feedback);
+    for (int k = 1; k < smoother_->substeps() && nh_.ok(); ++k)
+    {
+      rate.sleep();
+      publishSmoothed();
+    }
     rate.sleep();
   }
   publishZero();

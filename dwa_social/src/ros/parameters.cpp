@@ -4,6 +4,7 @@
 #include <map>
 #include <vector>
 
+#include "dwa_social/core/command_smoother.h"
 #include "dwa_social/core/critic_factory.h"
 
 #include "dwa_social/core/replan_policy.h"
@@ -213,6 +214,7 @@ void NavigatorParams::validate() const
   using core::requireParam;
   requireParam(controller_frequency >= 0.1 && controller_frequency <= 100.0, "controller_frequency",
                controller_frequency, "in [0.1, 100] (Hz)");
+  core::smoothingSubsteps(controller_frequency, smoothing_frequency);
   requireParam(planner_frequency >= 0.0, "planner_frequency", planner_frequency, ">= 0 (Hz)");
   requireParam(odom_timeout > 0.0, "odom_timeout", odom_timeout, "> 0 (s)");
   requireParam(scan_timeout >= 0.0, "scan_timeout", scan_timeout, ">= 0 (s)");
@@ -233,13 +235,14 @@ void NavigatorParams::validate() const
 NavigatorParams loadNavigatorParams(const ros::NodeHandle& nh)
 {
   sp::checkKeys(nh,
-                { "controller_frequency", "planner_frequency", "odom_timeout", "scan_timeout", "costmap_timeout",
+                { "controller_frequency", "smoothing_frequency", "planner_frequency", "odom_timeout", "scan_timeout", "costmap_timeout",
                   "controller_patience", "planner_patience", "publish_candidates", "global_costmap", "local_costmap",
                   "DWASocialPlannerROS", "global_planner", "people_topic", "people_timeout", "people_watchdog_timeout", "replan_hysteresis",
                   "blocked_goal_radius", "people_blocked_patience", "make_room_after", "make_room_distance" },
                 {});
   NavigatorParams p;
   p.controller_frequency = sp::getDouble(nh, "controller_frequency", p.controller_frequency);
+  p.smoothing_frequency = sp::getDouble(nh, "smoothing_frequency", p.smoothing_frequency);
   p.planner_frequency = sp::getDouble(nh, "planner_frequency", p.planner_frequency);
   p.odom_timeout = sp::getDouble(nh, "odom_timeout", p.odom_timeout);
   p.scan_timeout = sp::getDouble(nh, "scan_timeout", p.scan_timeout);

@@ -78,8 +78,10 @@ class NavigatorTest(unittest.TestCase):
         goal = make_goal(4.5, 2.0, math.pi / 2)
         with self.lock:
             self.latencies.clear()
+        started = time.time()
         self.client.send_goal(goal)
         finished = self.client.wait_for_result(rospy.Duration(45.0))
+        ended = time.time()
         self.assertTrue(finished, "no result within 45 s")
         self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
         # ~cmd_latency: one value per planned command, from the scan stamp in the local costmap to the
@@ -89,6 +91,10 @@ class NavigatorTest(unittest.TestCase):
         self.assertGreater(len(latencies), 10, "~cmd_latency not published while the goal ran")
         self.assertTrue(all(math.isfinite(d) and d >= 0.0 for d in latencies), f"bad latencies: {latencies[:10]}")
         self.assertLess(max(latencies), 2.0, "scan -> cmd_vel latency beyond any costmap/scan period")
+        # cmd_vel comes at smoothing_frequency (20 Hz), twice the 10 Hz control rate: the smoother's ramp
+        with self.lock:
+            rate = sum(1 for (t, _, _) in self.cmds if started <= t <= ended) / max(ended - started, 1e-3)
+        self.assertGreater(rate, 15.0, f"cmd_vel at {rate:.1f} Hz, not at smoothing_frequency (20 Hz)")
         with self.lock:
             x, y, yaw = self.pose
         self.assertLess(math.hypot(x - 4.5, y - 2.0), 0.25, f"ended at ({x:.2f}, {y:.2f})")

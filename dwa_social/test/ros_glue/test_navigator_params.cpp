@@ -46,6 +46,7 @@ TEST(NavigatorParams, TheYamlStatesTheStructDefaults)
   const NavigatorParams d;
   const std::map<std::string, double> numbers = {
     { "controller_frequency", d.controller_frequency },
+    { "smoothing_frequency", d.smoothing_frequency },
     { "planner_frequency", d.planner_frequency },
     { "odom_timeout", d.odom_timeout },
     { "scan_timeout", d.scan_timeout },
@@ -71,6 +72,26 @@ TEST(NavigatorParams, TheYamlStatesTheStructDefaults)
   EXPECT_EQ(yaml.at("people_topic"), d.people_topic);
   EXPECT_EQ(yaml.size(), numbers.size() + 2) << "navigator.yaml has top-level keys this test does not know";
   EXPECT_NO_THROW(d.validate());
+}
+
+TEST(NavigatorParams, SmoothingFrequencyMustBeAWholeMultipleOfTheControllerFrequency)
+{
+  NavigatorParams p;
+  p.smoothing_frequency = 15.0;
+  try
+  {
+    p.validate();
+    FAIL() << "accepted smoothing_frequency 15 with controller_frequency 10";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("smoothing_frequency"), std::string::npos) << e.what();
+  }
+  p.smoothing_frequency = 10.0;  // hold each command
+  EXPECT_NO_THROW(p.validate());
+  p.controller_frequency = 5.0;
+  p.smoothing_frequency = 50.0;
+  EXPECT_NO_THROW(p.validate());
 }
 
 TEST(NavigatorParams, MakeRoomParametersAreValidatedByName)

@@ -23,6 +23,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "dwa_social/core/command_smoother.h"
 #include "dwa_social/core/global_planner.h"
 #include "dwa_social/core/input_watchdog.h"
 #include "dwa_social/core/navigation_supervisor.h"
@@ -75,8 +76,12 @@ private:
   void startMakingRoom(const ros::Time& now);
   //! One DWA cycle on the local costmap; publishes cmd_vel and the tuning topics.
   core::PlanResult controlOnce(bool first_cycle);
+  //! Zero cmd_vel at once (never smoothed); the next drive command ramps from rest.
   void publishZero();
+  //! The planner's command: starts the smoother's ramp and publishes its first substep.
   void publishCommand(double v, double w);
+  //! The smoother's next substep (between control cycles).
+  void publishSmoothed();
   //! After a planned command was published: ~cmd_latency = now - stamp of the newest scan the local
   //! costmap had incorporated when controlOnce computed it (nothing when no scan was incorporated).
   void publishCommandLatency();
@@ -91,6 +96,7 @@ private:
   std::unique_ptr<core::Planner> planner_;
   std::unique_ptr<core::GlobalPlanner> global_planner_;
   core::ReplanPolicy replan_policy_;
+  std::unique_ptr<core::CommandSmoother> smoother_;  // cmd_vel between cycles (only the action thread)
   std::unique_ptr<core::NavigationSupervisor> supervisor_;  // goal lifecycle (only the action thread)
   std::unique_ptr<ros_glue::PlannerReconfigure> reconfigure_;
 
