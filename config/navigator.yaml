@@ -7,8 +7,9 @@
 controller_frequency: 10.0
 # cmd_vel rate between DWA cycles: each command is reached by a linear ramp from the previous one
 # (a first-order hold; stops are never ramped). Hz, a whole multiple (1-20x) of controller_frequency
-# (= controller_frequency holds each command for the period), default 20.
-smoothing_frequency: 20.0
+# (= controller_frequency holds each command for the period), default 10 (hold; 20 lowered the tuning
+# suites' angular jerk by a third, with more robot-caused contacts: see dwa_social/README.md).
+smoothing_frequency: 10.0
 # Global replanning rate (also replans at once when the path becomes blocked). Hz, >= 0 (0 = only on
 # a new goal or a blocked path), default 1.0.
 planner_frequency: 1.0
@@ -220,6 +221,12 @@ DWASocialPlannerROS:
   # before then is missed). s, [0, 10], 0 = at the poses only; default 0 (0.1 on the crowd tuning worlds:
   # more successes and fewer contacts, but more of them the robot's; see dwa_social/README.md).
   evasion_time_step: 0.0
+  # Social speed limit (V_s near people): the forward speed limit falls linearly with the centre distance
+  # to the nearest tracked person ahead (not behind the robot), from max_vel_x at people_slow_distance to
+  # people_slow_speed at contact (robot circumscribed radius + body_radius). m, [0, 20], 0 = off, default 0.
+  people_slow_distance: 0.0
+  # The forward limit at contact distance. m/s, >= 0, default 0.2.
+  people_slow_speed: 0.2
   # Stall relaxation: while following a plan the robot commanded |v| < 0.05 m/s for this long (standing
   # at the edge of a standing group's personal space, every forward trajectory costing more than it
   # earns), the weights of social, predicted_social and passing are scaled by stall_relax_factor, again

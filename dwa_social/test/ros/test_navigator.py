@@ -91,7 +91,7 @@ class NavigatorTest(unittest.TestCase):
         self.assertGreater(len(latencies), 10, "~cmd_latency not published while the goal ran")
         self.assertTrue(all(math.isfinite(d) and d >= 0.0 for d in latencies), f"bad latencies: {latencies[:10]}")
         self.assertLess(max(latencies), 2.0, "scan -> cmd_vel latency beyond any costmap/scan period")
-        # cmd_vel comes at smoothing_frequency (20 Hz), twice the 10 Hz control rate: the smoother's ramp
+        # cmd_vel comes at smoothing_frequency (20 Hz in navigator.test), twice the 10 Hz control rate: the ramp
         with self.lock:
             rate = sum(1 for (t, _, _) in self.cmds if started <= t <= ended) / max(ended - started, 1e-3)
         self.assertGreater(rate, 15.0, f"cmd_vel at {rate:.1f} Hz, not at smoothing_frequency (20 Hz)")
