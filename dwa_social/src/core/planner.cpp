@@ -10,6 +10,7 @@
 #include "dwa_social/core/critic_factory.h"
 #include "dwa_social/core/dynamic_window.h"
 #include "dwa_social/core/evasion.h"
+#include "dwa_social/core/social_speed_limit.h"
 #include "dwa_social/core/velocity_samples.h"
 #include "social_layer/core/cost_values.h"
 
@@ -300,7 +301,14 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
     return r;
   }
 
-  const VelocityWindow full = dynamicWindow(params_.limits, v, w, params_.control_period);
+  // V_s near people: the forward limit falls with the distance to the nearest person ahead.
+  KinematicLimits limits = params_.limits;
+  limits.max_vel_x = core::socialSpeedLimit(robot, people_,
+                                            view_.footprint().circumscribed_radius + params_.prediction.personal_space.body_radius,
+                                            limits.max_vel_x, params_.social_speed);
+  limits.max_vel_x = std::max(limits.max_vel_x, limits.min_vel_x);  // V_s stays non-empty
+  social_speed_limit_ = limits.max_vel_x;
+  const VelocityWindow full = dynamicWindow(limits, v, w, params_.control_period);
   CriticContext ctx;
   ctx.robot = robot;
   ctx.v = v;

@@ -86,6 +86,8 @@ public:
   const CostmapView& view() const { return view_; }
   //! Did the last cycle have to drop the angular-jerk window (nothing admissible inside it)?
   bool jerkWindowDropped() const { return jerk_window_dropped_; }
+  //! m/s, the forward limit of V_s in the last cycle (max_vel_x unless people ahead lowered it).
+  double socialSpeedLimit() const { return social_speed_limit_; }
   //! Let the stall relaxation scale the social critics (default), or not (e.g. a person on the goal).
   void allowStallRelaxation(bool allowed) { stall_.allow(allowed); }
   //! Scale the social critics' weights had in the last cycle (1 = not relaxed).
@@ -141,6 +143,7 @@ private:
   bool snap_samples_ = true;  // anchor hold_w_ and 0 in the samples this cycle
   std::vector<double> w_samples_;  // rad/s, this cycle's turn-rate samples (velocity_samples.h)
   bool jerk_window_dropped_ = false;  // the last cycle fell back to the full V_d window
+  double social_speed_limit_ = 0.0;  // m/s, V_s's forward limit in the last cycle
   StallRelaxation stall_;
   double social_scale_ = 1.0;
 };

@@ -7,6 +7,7 @@
 #include "dwa_social/core/kinematic_limits.h"
 #include "dwa_social/core/people_prediction.h"
 #include "dwa_social/core/rollout.h"
+#include "dwa_social/core/social_speed_limit.h"
 #include "dwa_social/core/stall_relaxation.h"
 
 namespace dwa_social
@@ -93,6 +94,9 @@ struct PlannerParams
   //! through the robot before it is missed); 0 = at the poses only. Opt-in: on the crowd tuning worlds
   //! 0.1 s gave more successes and fewer contacts but more of them the robot's (dwa_social/README.md).
   double evasion_time_step = 0.0;
+  //! The forward speed limit near people ahead (social_speed_limit.h; people_slow_distance,
+  //! people_slow_speed); off by default.
+  SocialSpeedLimitParams social_speed;
   //! Relaxing the social critics' weights when the robot stands still while following (stall_relaxation.h).
   StallRelaxationParams stall;
   PredictionParams prediction;  // predictive social critic (personal_space: the social layer's values)
