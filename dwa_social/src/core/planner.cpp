@@ -303,9 +303,8 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
 
   // V_s near people: the forward limit falls with the distance to the nearest person ahead.
   KinematicLimits limits = params_.limits;
-  limits.max_vel_x = core::socialSpeedLimit(robot, people_,
-                                            view_.footprint().circumscribed_radius + params_.prediction.personal_space.body_radius,
-                                            limits.max_vel_x, params_.social_speed);
+  const double contact = view_.footprint().circumscribed_radius + params_.prediction.personal_space.body_radius;
+  limits.max_vel_x = core::socialSpeedLimit(robot, people_, contact, limits.max_vel_x, params_.social_speed);
   limits.max_vel_x = std::max(limits.max_vel_x, limits.min_vel_x);  // V_s stays non-empty
   social_speed_limit_ = limits.max_vel_x;
   const VelocityWindow full = dynamicWindow(limits, v, w, params_.control_period);

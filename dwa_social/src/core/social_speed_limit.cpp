@@ -33,8 +33,12 @@ double socialSpeedLimit(const Pose2& robot, const std::vector<PredictedPerson>& 
       continue;  // behind the robot
     nearest = std::min(nearest, std::hypot(dx, dy));
   }
+  // Fraction of the way from contact (0) to slow_distance (1); a slow_distance within the contact
+  // distance makes the limit a step at slow_distance.
   const double span = params.slow_distance - contact_distance;
-  const double f = span > 1e-9 ? std::clamp((nearest - contact_distance) / span, 0.0, 1.0) : (nearest < params.slow_distance ? 0.0 : 1.0);
+  double f = nearest < params.slow_distance ? 0.0 : 1.0;
+  if (span > 1e-9)
+    f = std::clamp((nearest - contact_distance) / span, 0.0, 1.0);
   return std::min(max_vel_x, params.slow_speed + f * (max_vel_x - params.slow_speed));
 }
 

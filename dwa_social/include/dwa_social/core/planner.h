@@ -86,7 +86,8 @@ public:
   const CostmapView& view() const { return view_; }
   //! Did the last cycle have to drop the angular-jerk window (nothing admissible inside it)?
   bool jerkWindowDropped() const { return jerk_window_dropped_; }
-  //! m/s, the forward limit of V_s in the last cycle (max_vel_x unless people ahead lowered it).
+  //! m/s, the forward limit of V_s in the last cycle that formed a window (max_vel_x unless people ahead
+  //! lowered it; 0 before the first).
   double socialSpeedLimit() const { return social_speed_limit_; }
   //! Let the stall relaxation scale the social critics (default), or not (e.g. a person on the goal).
   void allowStallRelaxation(bool allowed) { stall_.allow(allowed); }
