@@ -7,9 +7,9 @@
 controller_frequency: 10.0
 # cmd_vel rate between DWA cycles: each command is reached by a linear ramp from the previous one
 # (a first-order hold; stops are never ramped). Hz, a whole multiple (1-20x) of controller_frequency
-# (= controller_frequency holds each command for the period), default 10 (hold; 20 lowered the tuning
-# suites' angular jerk by a third, with more robot-caused contacts: see dwa_social/README.md).
-smoothing_frequency: 10.0
+# (= controller_frequency holds each command for the period), default 20 (the tuning suites' angular
+# jerk a third lower than holding: see dwa_social/README.md).
+smoothing_frequency: 20.0
 # Global replanning rate (also replans at once when the path becomes blocked). Hz, >= 0 (0 = only on
 # a new goal or a blocked path), default 1.0.
 planner_frequency: 1.0

@@ -60,9 +60,9 @@ struct NavigatorParams
 {
   double controller_frequency = 10.0;  // Hz, DWA cycles, > 0
   //! Hz, cmd_vel between DWA cycles (core::CommandSmoother): a whole multiple of controller_frequency;
-  //! = controller_frequency holds each command for the period (no smoothing, the default: 20 Hz lowered the
-  //! suite's angular jerk by a third but did not meet the tuning rule on robot-caused contacts, README)
-  double smoothing_frequency = 10.0;
+  //! = controller_frequency holds each command for the period (no smoothing). 20 Hz since session 11 (the
+  //! tuning suites' angular jerk a third lower, dwa_social/README.md)
+  double smoothing_frequency = 20.0;
   double planner_frequency = 1.0;  // Hz, global replanning (0 = only on a new goal or a blocked path), >= 0
   double odom_timeout = 0.5;  // s, odom older than this stops the robot, > 0
   double scan_timeout = 0.5;  // s, scan older than this stops the robot, 0 = no scan watchdog, >= 0
