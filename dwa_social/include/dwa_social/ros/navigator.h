@@ -1,7 +1,7 @@
 // The navigator node, Debian's stand-in for move_base: a global and a local (rolling) layered costmap
 // (social_layer::CostmapHost), the A* global planner and the DWA core; action server `move_base`
-// (move_base_msgs/MoveBaseAction) and topic `move_base_simple/goal`; publishes cmd_vel (at smoothing_frequency
-// through core::CommandSmoother, held per cycle by default), ~global_plan,
+// (move_base_msgs/MoveBaseAction) and topic `move_base_simple/goal`; publishes cmd_vel (at smoothing_frequency,
+// 20 Hz by default, through core::CommandSmoother), ~global_plan,
 // ~local_plan, ~candidate_trajectories, ~critic_scores. A watchdog stops the robot (zero cmd_vel) on
 // stale odom, scan, people or local costmap. People (human_tracker/People on ~people_topic) are brought
 // into the local costmap's frame (social_layer::peopleInFrame) and handed to the DWA's people prediction
