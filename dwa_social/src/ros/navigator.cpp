@@ -353,7 +353,7 @@ void Navigator::publishCommand(double v, double w)
     publishZero();
     return;
   }
-  cmd_pub_.publish(toTwist(smoother_->next()));
+  publishSmoothed();  // the ramp's first substep
 }
 
 void Navigator::publishSmoothed()

@@ -12,6 +12,16 @@
 
 using namespace dwa_social::core;
 
+namespace
+{
+//! Both components of a published command (`what` names the step in a failure message).
+void expectCommand(const VelocityCommand& c, double v, double w, const char* what)
+{
+  EXPECT_DOUBLE_EQ(c.v, v) << what;
+  EXPECT_DOUBLE_EQ(c.w, w) << what;
+}
+}  // namespace
+
 TEST(CommandSmoother, SubstepsAreWholeMultiplesOfTheControllerFrequency)
 {
   EXPECT_EQ(smoothingSubsteps(10.0, 10.0), 1);
@@ -36,26 +46,17 @@ TEST(CommandSmoother, OneSubstepHoldsThePlannersCommand)
 {
   CommandSmoother s(1);
   ASSERT_TRUE(s.setTarget(0.4, 1.0));
-  VelocityCommand c = s.next();
-  EXPECT_DOUBLE_EQ(c.v, 0.4);
-  EXPECT_DOUBLE_EQ(c.w, 1.0);
-  c = s.next();  // no new target: held
-  EXPECT_DOUBLE_EQ(c.v, 0.4);
-  EXPECT_DOUBLE_EQ(c.w, 1.0);
+  expectCommand(s.next(), 0.4, 1.0, "the planner's command at once");
+  expectCommand(s.next(), 0.4, 1.0, "no new target: held");
 }
 
 TEST(CommandSmoother, RampsFromTheLastPublishedCommandAndEndsExactlyOnTheTarget)
 {
   CommandSmoother s(2);
   ASSERT_TRUE(s.setTarget(0.4, 1.0));
-  VelocityCommand c = s.next();
-  EXPECT_DOUBLE_EQ(c.v, 0.2);
-  EXPECT_DOUBLE_EQ(c.w, 0.5);
-  c = s.next();
-  EXPECT_DOUBLE_EQ(c.v, 0.4);
-  EXPECT_DOUBLE_EQ(c.w, 1.0);
-  c = s.next();  // past the ramp: the target
-  EXPECT_DOUBLE_EQ(c.w, 1.0);
+  expectCommand(s.next(), 0.2, 0.5, "half way");
+  expectCommand(s.next(), 0.4, 1.0, "end of the ramp");
+  EXPECT_DOUBLE_EQ(s.next().w, 1.0);  // past the ramp: the target
   // A new target in mid-ramp starts from what was published last, not from the old target.
   ASSERT_TRUE(s.setTarget(0.4, 0.0));
   EXPECT_DOUBLE_EQ(s.next().w, 0.5);
