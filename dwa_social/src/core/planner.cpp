@@ -254,6 +254,67 @@ std::string Planner::summariseRejections() const
   return s.str();
 }
 
+std::string Planner::describeStandstill(double moving_speed) const
+{
+  std::map<std::string, std::size_t> by_critic;
+  std::size_t moving = 0, rejected = 0;
+  int best_moving = -1;
+  const std::size_t n = std::min(candidate_count_, table_.candidates());
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (std::fabs(candidates_[i].v) < moving_speed)
+      continue;
+    ++moving;
+    if (table_.rejected(i))
+    {
+      ++rejected;
+      ++by_critic[table_.rejection(i).critic];
+    }
+    else if (best_moving < 0 || table_.total(i) > table_.total(static_cast<std::size_t>(best_moving)))
+      best_moving = static_cast<int>(i);
+  }
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(2);
+  s << "moving: " << rejected << " of " << moving << " rejected";
+  if (!by_critic.empty())
+  {
+    s << " (";
+    bool first = true;
+    for (const auto& kv : by_critic)
+    {
+      s << (first ? "" : ", ") << kv.first << " x" << kv.second;
+      first = false;
+    }
+    s << ")";
+  }
+  // "v 0.10 w 0.00 G 0.13 (heading +0.45 velocity +0.20 social -0.30)": the non-zero contributions
+  const auto candidate = [&](std::size_t i) {
+    s << "v " << candidates_[i].v << " w " << candidates_[i].w << " G " << table_.total(i) << " (";
+    bool first = true;
+    for (std::size_t c = 0; c < scorer_.size() && c < table_.critics(); ++c)
+    {
+      const double x = table_.contribution(i, c);
+      if (std::fabs(x) < 0.005)
+        continue;
+      s << (first ? "" : " ") << scorer_.critic(c).name() << (x >= 0.0 ? " +" : " ") << x;
+      first = false;
+    }
+    s << ")";
+  };
+  if (best_moving >= 0)
+  {
+    s << "; best moving ";
+    candidate(static_cast<std::size_t>(best_moving));
+    if (table_.best() >= 0 && table_.best() != best_moving)
+    {
+      s << " < best ";
+      candidate(static_cast<std::size_t>(table_.best()));
+    }
+  }
+  return s.str();
+}
+
 PlanResult Planner::computeVelocityCommands(const Pose2& robot, double v, double w,
                                             const social_layer::core::GridView& grid)
 {

@@ -466,6 +466,19 @@ core::PlanResult Navigator::controlOnce(bool first_cycle)
   scores_pub_.publish(ros_glue::criticScores(*planner_, result));
   if (runner_up_pub_.getNumSubscribers() > 0)
     runner_up_pub_.publish(ros_glue::runnerUpScores(*planner_, result));
+  // A robot standing while it follows a plan (neither waiting for people nor failing) says why, every
+  // kStandstillReport s of it: which moving trajectories were refused and by what.
+  const bool standing = result.status == core::PlanStatus::kFollowing && std::fabs(result.v) < kStandstillSpeed;
+  standing_for_ = standing && !first_cycle ? standing_for_ + 1.0 / params_.controller_frequency : 0.0;
+  if (standing_for_ >= standstill_next_report_)
+  {
+    ROS_INFO("navigator: standing for %.0f s while following the plan (v %.2f w %.2f, social weights x%.3f): %s",
+             standing_for_, result.v, result.w, planner_->socialScale(),
+             planner_->describeStandstill(kStandstillSpeed).c_str());
+    standstill_next_report_ += kStandstillReport;
+  }
+  if (standing_for_ == 0.0)
+    standstill_next_report_ = kStandstillReport;
   return result;
 }
 

@@ -99,6 +99,42 @@ TEST(Planner, RejectsLethalTrajectoriesNamingTheFootprintCheck)
   }
 }
 
+// The navigator's log line for a robot that stands while following: the moving candidates' rejections by
+// critic, and the best admissible moving one against the best. Facing a wall 0.2 m beyond the inscribed
+// band, most moving trajectories hit the band; a free grid rejects none.
+TEST(Planner, DescribeStandstillCountsTheRejectedMovingTrajectoriesByCritic)
+{
+  Costmap m(100, 100, 0.05, 0.0, 0.0);
+  fillRect(m, 1.15, 0.0, 1.35, 5.0, costs::INSCRIBED_INFLATED_OBSTACLE);
+  fillRect(m, 1.35, 0.0, 1.5, 5.0, costs::LETHAL_OBSTACLE);
+  Planner planner = makePlanner();
+  planner.setGoal(Pose2{ 4.0, 2.5, 0.0 });
+  planner.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 0.0, 0.0, m.view());
+  std::size_t moving = 0, rejected = 0;
+  for (std::size_t i = 0; i < planner.candidateCount(); ++i)
+    if (std::fabs(planner.candidates()[i].v) >= 0.05)
+    {
+      ++moving;
+      rejected += planner.table().rejected(i) ? 1 : 0;
+    }
+  ASSERT_GT(rejected, 0u);
+  const std::string d = planner.describeStandstill(0.05);
+  EXPECT_NE(d.find("moving: " + std::to_string(rejected) + " of " + std::to_string(moving) + " rejected"),
+            std::string::npos)
+      << d;
+  EXPECT_NE(d.find("footprint x"), std::string::npos) << d;
+
+  Costmap free_grid(100, 100, 0.05, 0.0, 0.0);
+  planner.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 0.3, 0.0, free_grid.view());
+  const std::string f = planner.describeStandstill(0.05);
+  EXPECT_NE(f.find("moving: 0 of "), std::string::npos) << f;
+  EXPECT_EQ(f.find("rejected ("), std::string::npos) << f;  // no rejection list
+  // driving on is the best here, so it is the only candidate described, with its critics' contributions
+  EXPECT_NE(f.find("best moving v "), std::string::npos) << f;
+  EXPECT_NE(f.find("velocity +"), std::string::npos) << f;
+  EXPECT_EQ(f.find("< best"), std::string::npos) << f;
+}
+
 TEST(Planner, NoAdmissibleTrajectoryGivesZeroCommandWithReason)
 {
   Costmap m(100, 100, 0.05, 0.0, 0.0, costs::INSCRIBED_INFLATED_OBSTACLE);

@@ -93,6 +93,12 @@ public:
   void allowStallRelaxation(bool allowed) { stall_.allow(allowed); }
   //! Scale the social critics' weights had in the last cycle (1 = not relaxed).
   double socialScale() const { return social_scale_; }
+  //! Why the last cycle did not drive (for a log line when the robot stands while following): how many of
+  //! the moving candidates (|v| >= `moving_speed` m/s) were rejected, by critic, and the best admissible
+  //! moving one against the best, each with its critics' non-zero contributions to G. E.g. "moving: 9 of
+  //! 60 rejected (footprint x9); best moving v 0.10 w 0.00 G 0.13 (heading +0.45 velocity +0.20 social
+  //! -0.52) < best v 0.00 w 0.00 G 0.22 (heading +0.50 ...)".
+  std::string describeStandstill(double moving_speed = 0.05) const;
 
 private:
   //! The scorer's critics from params_.critics (critic_factory.h).
