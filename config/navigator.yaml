@@ -237,8 +237,11 @@ DWASocialPlannerROS:
   stall_time: 5.0
   # (0, 1), default 0.5.
   stall_relax_factor: 0.5
-  # (0, 1], default 0.125.
-  stall_min_scale: 0.125
+  # The floor of that scale. 0.125 (three halvings) left the robot standing at doors beside standing people:
+  # the social term is normalised by the largest among the candidates, so at x0.125 the best moving
+  # trajectory still scored below standing still (session 12, fresh doorway tuning worlds: 4 freezes of 40+ s
+  # ended by 0.03125). (0, 1], default 0.03125 (five halvings, reached after 25 s of standing).
+  stall_min_scale: 0.03125
   # m, > 0, default 0.5.
   stall_resume_distance: 0.5
   # Its moving form: following a plan this long without the length left along the global plan falling

@@ -35,19 +35,22 @@ StallRelaxationParams withProgress()
   StallRelaxationParams p;
   p.progress_time = 8.0;
   p.progress_distance = 0.5;
+  p.min_scale = 0.125;  // a floor three steps down
   return p;
 }
 }  // namespace
 
 TEST(StallRelaxation, RelaxesStepByStepWhileStalledDownToTheFloor)
 {
-  StallRelaxation s;  // 5 s, x0.5, floor 0.125
+  StallRelaxation s;  // 5 s, x0.5, floor 0.03125
   const Pose2 here{ 1.0, 2.0, 0.0 };
   EXPECT_DOUBLE_EQ(runFor(s, 4.9, true, 0.0, here), 1.0);
   EXPECT_DOUBLE_EQ(runFor(s, 0.1, true, 0.0, here), 0.5);
   EXPECT_DOUBLE_EQ(runFor(s, 5.0, true, 0.01, here), 0.25);  // creeping below stall_speed counts
   EXPECT_DOUBLE_EQ(runFor(s, 5.0, true, 0.0, here), 0.125);
-  EXPECT_DOUBLE_EQ(runFor(s, 20.0, true, 0.0, here), 0.125);  // never below the floor
+  EXPECT_DOUBLE_EQ(runFor(s, 5.0, true, 0.0, here), 0.0625);
+  EXPECT_DOUBLE_EQ(runFor(s, 5.0, true, 0.0, here), 0.03125);
+  EXPECT_DOUBLE_EQ(runFor(s, 20.0, true, 0.0, here), 0.03125);  // never below the floor
   EXPECT_TRUE(s.relaxed());
 }
 

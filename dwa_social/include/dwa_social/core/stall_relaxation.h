@@ -36,7 +36,7 @@ struct StallRelaxationParams
 {
   double stall_time = 5.0;  // s, stalled this long -> relax (again); 0 = off, >= 0
   double relax_factor = 0.5;  // scale applied per stall_time, (0, 1)
-  double min_scale = 0.125;  // lowest scale, (0, 1]
+  double min_scale = 0.03125;  // lowest scale, (0, 1] (reached after 5 halvings: 25 s of standing)
   double resume_distance = 0.5;  // m, travel from the relaxation's start that restores the weights, > 0
   double stall_speed = 0.05;  // m/s, |v| below this counts as standing still, > 0
   double progress_time = 0.0;  // s, following this long without progress_distance of progress -> relax; 0 = off
