@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "cost_blob.h"
 #include "dwa_social/core/planner.h"
 #include "social_layer/core/cost_values.h"
 #include "social_layer/core/costmap.h"
@@ -133,6 +134,65 @@ TEST(Planner, DescribeStandstillCountsTheRejectedMovingTrajectoriesByCritic)
   EXPECT_NE(f.find("best moving v "), std::string::npos) << f;
   EXPECT_NE(f.find("velocity +"), std::string::npos) << f;
   EXPECT_EQ(f.find("< best"), std::string::npos) << f;
+}
+
+namespace
+{
+//! s of standing (v = 0 every cycle, the robot held in place) until the planner first commands v >= 0.05
+//! m/s, or a negative number after `limit` s. Each cycle gets the same grid and robot state.
+double secondsUntilItDrives(Planner& planner, const Costmap& m, const Pose2& robot, double limit)
+{
+  const double dt = planner.params().control_period;
+  for (int k = 0; k * dt < limit; ++k)
+  {
+    const PlanResult r = planner.computeVelocityCommands(robot, 0.0, 0.0, m.view());
+    if (r.status == PlanStatus::kFollowing && r.v >= 0.05)
+      return k * dt;
+  }
+  return -1.0;
+}
+}  // namespace
+
+// The stall relaxation's floor (session 12, doorway tuning worlds 23021, 23029, 31002, 31012 of social_sim):
+// a robot stands before a door, just outside the personal space of a person beside it. Every moving
+// trajectory enters that space; the social term is normalised by the largest among the candidates, so
+// whatever the relaxation does to the costs the fastest moving trajectory's term stays -1 x its weight,
+// and only the weight (8 x scale) falls. At the old floor x0.125 that is -1.0 against the velocity
+// term's +1.0, and creeping at 0.02 m/s (counted as standing) keeps winning: the robot never drives on
+// (40 s here; 45 s in social_sim until the time limit). Two halvings more (the default 0.03125) and it
+// drives after 20 s. Held in place: the planner gets the same state every cycle.
+TEST(Planner, StallRelaxationFloorLetsARobotStandingAtADoorBesideAPersonDriveOn)
+{
+  // a wall at x in [1.6, 1.7] with a 1.1 m door (y in [2.2, 3.3]), its inscribed band; a person (round
+  // Gaussian: amplitude 250, sigma 0.6 m, drawn where >= 100) at (1.45, 3.0) before the door's upper
+  // half; the robot 0.95 m from him, facing the door's lower half, where the plan goes through
+  Costmap m(100, 100, 0.05, 0.0, 0.0);
+  fillRect(m, 1.4, 0.0, 1.9, 2.4, costs::INSCRIBED_INFLATED_OBSTACLE);
+  fillRect(m, 1.4, 3.1, 1.9, 5.0, costs::INSCRIBED_INFLATED_OBSTACLE);
+  fillRect(m, 1.6, 0.0, 1.7, 2.2, costs::LETHAL_OBSTACLE);
+  fillRect(m, 1.6, 3.3, 1.7, 5.0, costs::LETHAL_OBSTACLE);
+  test::paintGaussian(m, 1.45, 3.0, 250.0, 0.6, 100.0);
+  const Pose2 robot{ 0.795, 2.182, std::atan2(2.6 - 2.182, 1.65 - 0.795) };
+  PlannerParams p = params();
+  p.limits.acc_lim_x = 1.0;  // from standstill the window reaches 0.1 m/s
+  ASSERT_DOUBLE_EQ(p.stall.min_scale, 0.03125) << "the default floor";
+  PlannerParams old_floor = p;
+  old_floor.stall.min_scale = 0.125;
+  Planner a = makePlanner(old_floor), b = makePlanner(p);
+  for (Planner* planner : { &a, &b })
+  {
+    planner->setGoal(Pose2{ 4.0, 2.75, 0.0 });
+    planner->setPlan(Path2{ { robot.x, robot.y }, { 1.65, 2.6 }, { 4.0, 2.75 } });
+  }
+  const double t_old = secondsUntilItDrives(a, m, robot, 40.0);
+  const std::string why_old = a.describeStandstill(0.05);
+  const double t_new = secondsUntilItDrives(b, m, robot, 40.0);
+  std::printf("drives on after %.1f s (floor 0.125; -1 = not within 40 s: %s) / %.1f s (floor 0.03125)\n", t_old,
+              why_old.c_str(), t_new);
+  EXPECT_LT(t_old, 0.0) << "scenario sanity: at the old floor the robot should keep standing";
+  EXPECT_DOUBLE_EQ(a.socialScale(), 0.125);
+  ASSERT_GE(t_new, 0.0) << "still standing at the default floor";
+  EXPECT_GE(t_new, 15.0) << "it drove before the relaxation passed the old floor: the scenario does not test the floor";
 }
 
 TEST(Planner, NoAdmissibleTrajectoryGivesZeroCommandWithReason)
