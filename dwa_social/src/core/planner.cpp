@@ -240,14 +240,21 @@ bool Planner::blockedByPeople(const Pose2& robot) const
   return false;
 }
 
-std::string Planner::summariseRejections() const
+std::map<std::string, std::size_t> Planner::rejectionsByCritic(double min_speed) const
 {
   std::map<std::string, std::size_t> by_critic;
-  for (std::size_t i = 0; i < candidate_count_; ++i)
-    ++by_critic[table_.rejection(i).critic];
+  const std::size_t n = std::min(candidate_count_, table_.candidates());
+  for (std::size_t i = 0; i < n; ++i)
+    if (table_.rejected(i) && std::fabs(candidates_[i].v) >= min_speed)
+      ++by_critic[table_.rejection(i).critic];
+  return by_critic;
+}
+
+std::string Planner::summariseRejections() const
+{
   std::ostringstream s;
   s << "all " << candidate_count_ << " trajectories rejected:";
-  for (const auto& kv : by_critic)
+  for (const auto& kv : rejectionsByCritic(0.0))
     s << " " << kv.first << " x" << kv.second;
   if (candidate_count_ > 0)
     s << "; e.g. " << table_.rejection(candidate_count_ / 2).describe();
@@ -256,7 +263,7 @@ std::string Planner::summariseRejections() const
 
 std::string Planner::describeStandstill(double moving_speed) const
 {
-  std::map<std::string, std::size_t> by_critic;
+  const std::map<std::string, std::size_t> by_critic = rejectionsByCritic(moving_speed);
   std::size_t moving = 0, rejected = 0;
   int best_moving = -1;
   const std::size_t n = std::min(candidate_count_, table_.candidates());
@@ -266,10 +273,7 @@ std::string Planner::describeStandstill(double moving_speed) const
       continue;
     ++moving;
     if (table_.rejected(i))
-    {
       ++rejected;
-      ++by_critic[table_.rejection(i).critic];
-    }
     else if (best_moving < 0 || table_.total(i) > table_.total(static_cast<std::size_t>(best_moving)))
       best_moving = static_cast<int>(i);
   }

@@ -468,13 +468,15 @@ core::PlanResult Navigator::controlOnce(bool first_cycle)
     runner_up_pub_.publish(ros_glue::runnerUpScores(*planner_, result));
   // A robot standing while it follows a plan (neither waiting for people nor failing) says why, every
   // kStandstillReport s of it: which moving trajectories were refused and by what.
-  const bool standing = result.status == core::PlanStatus::kFollowing && std::fabs(result.v) < kStandstillSpeed;
+  // "standing" as the stall relaxation counts it (its stall_speed)
+  const double standing_speed = planner_->params().stall.stall_speed;
+  const bool standing = result.status == core::PlanStatus::kFollowing && std::fabs(result.v) < standing_speed;
   standing_for_ = standing && !first_cycle ? standing_for_ + 1.0 / params_.controller_frequency : 0.0;
   if (standing_for_ >= standstill_next_report_)
   {
     ROS_INFO("navigator: standing for %.0f s while following the plan (v %.2f w %.2f, social weights x%.3f): %s",
              standing_for_, result.v, result.w, planner_->socialScale(),
-             planner_->describeStandstill(kStandstillSpeed).c_str());
+             planner_->describeStandstill(standing_speed).c_str());
     standstill_next_report_ += kStandstillReport;
   }
   if (standing_for_ == 0.0)

@@ -4,6 +4,7 @@
 // latched), then rotate in place to the goal yaw. Every outcome is a result with a status and reason.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,8 @@ private:
   //! computeVelocityCommands without the stall relaxation's bookkeeping.
   PlanResult computeCommand(const Pose2& robot, double v, double w, const social_layer::core::GridView& grid);
   std::string summariseRejections() const;
+  //! The last cycle's rejected candidates with |v| >= `min_speed` (m/s; 0 = all), counted by critic.
+  std::map<std::string, std::size_t> rejectionsByCritic(double min_speed) const;
   double distanceToCollision(const Trajectory& traj, const FootprintStats& stats) const;
   //! Every candidate was rejected: is a person what blocks the way (a predicted_social rejection, or a
   //! tracked person within yield_distance of the robot)?

@@ -107,10 +107,9 @@ private:
   ros::Publisher cmd_latency_pub_;  // ~cmd_latency, std_msgs/Float64, s (scan stamp -> cmd_vel publish)
   double command_observation_stamp_ = -1.0;  // s, newest scan in the local costmap of the last controlOnce
   unsigned long deadline_misses_ = 0;
-  //! Standing while following: |v| below this (m/s) counts, and is reported every kStandstillReport s.
-  static constexpr double kStandstillSpeed = 0.05;
+  //! Standing while following (|v| below the stall relaxation's stall_speed) is reported every this many s.
   static constexpr double kStandstillReport = 5.0;
-  double standing_for_ = 0.0;  // s, consecutive cycles following with |v| < kStandstillSpeed
+  double standing_for_ = 0.0;  // s, consecutive cycles following with |v| < stall_speed
   double standstill_next_report_ = kStandstillReport;  // s of standing_for_ of the next log line
   ros::Subscriber odom_sub_, scan_sub_, simple_goal_sub_, people_sub_;
 
