@@ -108,6 +108,11 @@ DWASocialPlannerROS:
     scale: 0.5
     # Heading target this far along the global plan (or the goal when nearer). m, > 0, default 1.0.
     carrot_distance: 1.0
+    # Line-of-sight carrot: aim at the farthest point up to carrot_distance along the plan that the
+    # footprint can reach in a straight line (checked every half cell against the local costmap), not at a
+    # carrot behind a corner (a door's jamb reached at an angle), whose straight line points into the
+    # jamb. bool, default false.
+    line_of_sight: false
   clearance:
     # beta: dist, clearance to the nearest lethal cell along the trajectory. >= 0, default 0.2. Live-tunable.
     scale: 0.2
@@ -122,6 +127,12 @@ DWASocialPlannerROS:
     # Social term normalised by max(largest among candidates, this): keeps small costs small. cost*s,
     # >= 0, default 150.
     norm_floor: 150.0
+    # Does the centre cell's wall halo (a cost the local costmap's inflation explains at its distance to
+    # the nearest lethal cell) count as social cost? true: every cost below 253 at the centre counts, so a
+    # wall's halo weighs like a personal space at this critic's weight; false: only costs the inflation
+    # does not explain (personal spaces), walls being the clearance critic's. bool, default true (false
+    # did not pass its rule on the session-13 tuning worlds; dwa_social/README.md).
+    count_wall_halo: true
   path:
     # epsilon: distance of the predicted pose to the global plan, subtracted. >= 0, default 0.6. Live-tunable.
     scale: 0.6
@@ -254,6 +265,20 @@ DWASocialPlannerROS:
   stall_progress_time: 0.0
   # m, > 0, default 0.5.
   stall_progress_distance: 0.5
+  # Back-up recovery: while following a plan the robot commanded |v| < 0.05 m/s and every forward
+  # trajectory (v >= 0.05 m/s) ran into an obstacle that is not a tracked person's body (a jamb it reached
+  # at an angle, a corner) for this long, it backs up straight at back_up_speed for back_up_distance, each
+  # cycle only while the reversing rollout is free of the footprint, admissible and keeps predicted people
+  # beyond body_radius + predicted_social_margin; then it plans again (nav2's BackUp behaviour). s, >= 0
+  # (0 = off), default 0: 2.0 did not pass its rule on the tuning worlds (session 13, dwa_social/README.md;
+  # it fired in 2 of 63 episodes and did not get the robot through the door in either).
+  back_up_after: 0.0
+  # m, (0, 5], default 0.3.
+  back_up_distance: 0.3
+  # m/s, (0, 2], default 0.1; within the base's reverse limit (social_sim: 0.2).
+  back_up_speed: 0.1
+  # Back-ups per goal. count, [1, 1000], default 3.
+  back_up_max: 3
 
 # --- global planner (A* over the global costmap) ---------------------------------------------------------
 global_planner:

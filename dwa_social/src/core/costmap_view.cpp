@@ -285,7 +285,9 @@ PoseCost CostmapView::cellPoseCost(int ci, int cj, std::size_t bin) const
   pc.max_cost = s.max_cost;
   // The centre cell's cost is the pose's cost (inflation costs are meant to be read there); costs under
   // the rest of the footprint count when they are not the inflation's (social_grid_).
-  const std::uint8_t centre = c < costs::INSCRIBED_INFLATED_OBSTACLE ? c : costs::FREE_SPACE;
+  std::uint8_t centre = c < costs::INSCRIBED_INFLATED_OBSTACLE ? c : costs::FREE_SPACE;
+  if (!count_wall_halo_ && centre != costs::FREE_SPACE)  // (in the grid: off-grid cells are 255)
+    centre = social_grid_[static_cast<std::size_t>(cj) * static_cast<std::size_t>(sx) + static_cast<std::size_t>(ci)];
   pc.social = std::max(centre, s.social);
   return pc;
 }

@@ -99,7 +99,7 @@ std::unique_ptr<Critic> makeCritic(const std::string& name, const PlannerParams&
   if (name == "oscillation")
     return std::make_unique<critics::OscillationCritic>(p.oscillation_reset_dist, p.oscillation_reset_angle);
   if (name == "heading")
-    return std::make_unique<critics::HeadingCritic>(scale, p.carrot_distance);
+    return std::make_unique<critics::HeadingCritic>(scale, p.carrot_distance, p.carrot_line_of_sight);
   if (name == "clearance")
     return std::make_unique<critics::ClearanceCritic>(scale);
   if (name == "velocity")
@@ -124,7 +124,10 @@ void configureCritic(Critic& critic, const PlannerParams& p)
   if (name == "oscillation")
     static_cast<critics::OscillationCritic&>(critic).setResets(p.oscillation_reset_dist, p.oscillation_reset_angle);
   else if (name == "heading")
+  {
     static_cast<critics::HeadingCritic&>(critic).setCarrotDistance(p.carrot_distance);
+    static_cast<critics::HeadingCritic&>(critic).setLineOfSight(p.carrot_line_of_sight);
+  }
   else if (name == "social")
     static_cast<critics::SocialCostCritic&>(critic).setNormalisationFloor(p.social_norm_floor);
   else if (name == "path")

@@ -48,6 +48,9 @@ constexpr double kJerkMinSpeed = 0.1;
 constexpr double kEvasionGain = 0.05;
 //! m/s, the slowest reversing sample of the evasion (slower is standing still, which it is compared with).
 constexpr double kReverseMinSpeed = 0.02;
+// m beyond contact (robot circumscribed radius + body radius): a forward trajectory whose collision pose
+// is this near a tracked person ran into that person, not into a corner (back_up.h).
+constexpr double kBackUpPersonMargin = 0.2;
 
 bool finitePose(const Pose2& p)
 {
@@ -80,11 +83,12 @@ PlanResult zeroResult(PlanStatus status, std::string reason)
 }
 }  // namespace
 
-Planner::Planner(const PlannerParams& params) : params_(params), stall_(params.stall)
+Planner::Planner(const PlannerParams& params) : params_(params), stall_(params.stall), back_up_(params.back_up)
 {
   params_.validate();
   buildCritics();
   view_.setOptions(params_.unknown_is_lethal, params_.clearance_max);
+  view_.setCountWallHalo(params_.social_count_wall_halo);
 }
 
 void Planner::buildCritics()
@@ -109,7 +113,12 @@ void Planner::setParams(const PlannerParams& params)
   else
     buildCritics();
   view_.setOptions(params_.unknown_is_lethal, params_.clearance_max);
+  view_.setCountWallHalo(params_.social_count_wall_halo);
   stall_.setParams(params_.stall);
+  const BackUpParams& b = back_up_.params();
+  if (b.after != params_.back_up.after || b.distance != params_.back_up.distance || b.speed != params_.back_up.speed ||
+      b.max_per_goal != params_.back_up.max_per_goal)
+    back_up_.setParams(params_.back_up);  // (a back-up under way ends; an unrelated retune keeps it)
   applySocialScale(social_scale_);
 }
 
@@ -151,6 +160,9 @@ void Planner::setGoal(const Pose2& goal)
   scorer_.reset();
   rememberCommand(false, 0.0);
   stall_.reset();
+  back_up_.reset();
+  back_up_refusal_.clear();
+  back_up_note_.clear();
   applySocialScale(1.0);
 }
 
@@ -324,9 +336,10 @@ PlanResult Planner::computeVelocityCommands(const Pose2& robot, double v, double
 {
   if (stall_.scale() != social_scale_)  // the weights change only when the relaxation steps
     applySocialScale(stall_.scale());
-  const PlanResult r = computeCommand(robot, v, w, grid);
+  PlanResult r = computeCommand(robot, v, w, grid);
   if (r.status != PlanStatus::kInvalidInput)
   {
+    r = backUpIfCornered(robot, v, w, r);
     // progress is measured along the global plan (a loop among walkers does not shorten it; a way
     // around a wall that first leads away from the goal is not a lack of progress)
     const double left = params_.stall.progress_time > 0.0 ?
@@ -336,6 +349,125 @@ PlanResult Planner::computeVelocityCommands(const Pose2& robot, double v, double
     stall_.update(params_.control_period, r.status == PlanStatus::kFollowing, r.v, robot, left);
   }
   return r;
+}
+
+std::string Planner::takeBackUpNote()
+{
+  std::string note;
+  note.swap(back_up_note_);
+  return note;
+}
+
+bool Planner::cornered(const PlanResult& r) const
+{
+  const double moving = params_.stall.stall_speed;
+  if (r.status == PlanStatus::kFollowing)
+  {
+    if (!r.reason.empty() || std::fabs(r.v) >= moving)  // driving, or evading a person
+      return false;
+  }
+  else if (r.status != PlanStatus::kNoAdmissibleTrajectory)
+    return false;
+  const double near_person = view_.footprint().circumscribed_radius +
+                             params_.prediction.personal_space.body_radius + kBackUpPersonMargin;
+  std::size_t forward = 0;
+  const std::size_t n = std::min(candidate_count_, table_.candidates());
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Trajectory& t = candidates_[i];
+    if (t.v < moving)
+      continue;
+    ++forward;
+    if (!table_.rejected(i))
+      return false;
+    const std::string critic = table_.rejection(i).critic;
+    if (critic != "footprint" && critic != "admissible_velocities")
+      return false;
+    const FootprintStats& s = stats_[i];
+    if (!s.collision || s.collision_index >= t.poses.size())
+      return false;
+    const Pose2& hit = t.poses[s.collision_index];
+    for (const PredictedPerson& p : people_)
+    {
+      const social_layer::core::PersonState now = extrapolate(p.state, p.age);
+      if (std::hypot(hit.x - now.x, hit.y - now.y) <= near_person)
+        return false;  // the way is blocked by a person: wait or evade, do not back away
+    }
+  }
+  return forward > 0;
+}
+
+PlanResult Planner::backUpIfCornered(const Pose2& robot, double v, double w, const PlanResult& r)
+{
+  if (params_.back_up.after <= 0.0)
+    return r;  // off (the default)
+  if (r.status == PlanStatus::kGoalReached || r.status == PlanStatus::kRotatingToGoal)
+  {
+    back_up_.stop();
+    return r;
+  }
+  const bool was_active = back_up_.active();
+  const bool is_cornered = !was_active && cornered(r);
+  const double cornered_for = back_up_.corneredFor() + (is_cornered ? params_.control_period : 0.0);
+  if (!back_up_.update(params_.control_period, is_cornered, robot))
+    return r;
+  // Straight back (w as near 0 as V_d allows), as fast as V_d allows up to back_up_speed.
+  KinematicLimits limits = params_.limits;
+  limits.min_vel_x = std::min(limits.min_vel_x, -params_.back_up.speed);
+  const VelocityWindow win = dynamicWindow(limits, v, w, params_.control_period);
+  const double vb = std::max(-params_.back_up.speed, win.v.min);
+  const double wb = std::min(std::max(0.0, win.w.min), win.w.max);
+  if (vb > -kReverseMinSpeed)
+    return r;  // still braking from driving forward: back up from the next cycle on
+  const std::size_t k = candidate_count_;  // after the window's candidates (evasion's reversing ones are stale)
+  if (candidates_.size() <= k)
+  {
+    candidates_.resize(k + 1);
+    stats_.resize(k + 1);
+  }
+  Rejection why;
+  std::ostringstream refused;
+  if (!checkedRollout(robot, vb, wb, limits, candidates_[k], stats_[k], why))
+    refused << "backing up refused: " << why.describe();
+  else if (!people_.empty())
+  {
+    const double reach = params_.prediction.tooCloseDistance(view_.footprint().circumscribed_radius);
+    const double d = minPredictedDistance(candidates_[k], people_, params_.prediction.horizon,
+                                          params_.evasion_look_ahead, params_.evasion_time_step);
+    if (d <= reach)
+      refused << "backing up refused: a person is predicted within " << d << " m of the robot";
+  }
+  if (!refused.str().empty())
+  {
+    back_up_.stop();
+    back_up_refusal_ = refused.str();
+    back_up_note_ = back_up_refusal_;
+    return r;
+  }
+  PlanResult b;
+  b.status = PlanStatus::kFollowing;
+  b.v = vb;
+  b.w = wb;
+  b.best = static_cast<int>(k);
+  std::ostringstream reason;
+  reason << "backing up (" << back_up_.count() << " of " << params_.back_up.max_per_goal << " for this goal, "
+         << back_up_.travelled() << " of " << params_.back_up.distance << " m)";
+  if (!was_active)
+  {
+    reason << ": every forward trajectory ran into an obstacle for " << cornered_for << " s (";
+    const char* sep = "";
+    for (const auto& kv : rejectionsByCritic(params_.stall.stall_speed))
+    {
+      reason << sep << kv.first << " x" << kv.second;
+      sep = ", ";
+    }
+    reason << ")";
+  }
+  b.reason = reason.str();
+  if (!was_active)
+    back_up_note_ = b.reason;
+  rememberCommand(false, 0.0);  // not a planned sample: no jerk memory
+  return b;
 }
 
 PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const social_layer::core::GridView& grid)

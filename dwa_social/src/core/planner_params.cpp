@@ -52,6 +52,7 @@ void PlannerParams::validate() const
   validateCriticList(critics);
   prediction.validate();
   stall.validate();
+  back_up.validate();
 }
 
 }  // namespace core

@@ -2,12 +2,14 @@
 
 #include <cmath>
 
+#include "dwa_social/core/visible_carrot.h"
+
 namespace dwa_social
 {
 namespace critics
 {
-HeadingCritic::HeadingCritic(double weight, double carrot_distance)
-  : Critic("heading", weight), carrot_distance_(carrot_distance)
+HeadingCritic::HeadingCritic(double weight, double carrot_distance, bool line_of_sight)
+  : Critic("heading", weight), carrot_distance_(carrot_distance), line_of_sight_(line_of_sight)
 {
 }
 
@@ -16,7 +18,11 @@ void HeadingCritic::prepare(const core::CriticContext& ctx)
   target_ = social_layer::core::Point2{ ctx.goal.x, ctx.goal.y };
   if (ctx.plan != nullptr && !ctx.plan->empty())
   {
-    const auto carrot = core::pointAlong(*ctx.plan, ctx.plan_nearest, carrot_distance_);
+    // (the visibility check every half cell of the local costmap)
+    const auto carrot = line_of_sight_ && ctx.view != nullptr && ctx.view->grid().resolution > 0.0 ?
+                            core::visibleCarrot(*ctx.plan, ctx.plan_nearest, carrot_distance_, ctx.robot, *ctx.view,
+                                                0.5 * ctx.view->grid().resolution) :
+                            core::pointAlong(*ctx.plan, ctx.plan_nearest, carrot_distance_);
     const double d_goal = std::hypot(ctx.goal.x - ctx.robot.x, ctx.goal.y - ctx.robot.y);
     if (d_goal > carrot_distance_)
       target_ = carrot;

@@ -95,8 +95,8 @@ const std::set<std::string>& plannerKeys()
       "yaw_goal_tolerance", "latch_xy_goal_tolerance", "rotate_gain", "clearance_max", "unknown_is_lethal",
       "prediction_horizon", "predicted_social_margin", "yield_distance",
       "jerk_lim_theta", "command_hysteresis", "evasion_look_ahead", "evasion_reverse_speed", "evasion_time_step", "people_slow_distance", "people_slow_speed", "stall_time", "stall_relax_factor", "stall_min_scale", "stall_resume_distance",
-      "stall_progress_time", "stall_progress_distance",
-      "evade_people", "critics"
+      "stall_progress_time", "stall_progress_distance", "back_up_after", "back_up_distance", "back_up_speed",
+      "back_up_max", "evade_people", "critics"
     };
     for (const std::string& c : core::knownCritics())
       k.insert(c);
@@ -134,6 +134,8 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   std::map<std::string, std::set<std::string>> critic_keys;
   for (const CriticParam& c : criticParams())
     critic_keys[c.critic].insert(c.key);
+  critic_keys["social"].insert("count_wall_halo");  // a bool, read below
+  critic_keys["heading"].insert("line_of_sight");  // a bool, read below
   critic_keys["predicted_social"].insert("norm_floor");  // PredictionParams::norm_floor, read below
   critic_keys["predicted_social"].insert("velocity_scale");  // PredictionParams::velocity_scale, read below
   for (const auto& entry : critic_keys)
@@ -175,10 +177,16 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   p.stall.resume_distance = sp::getDouble(nh, "stall_resume_distance", p.stall.resume_distance);
   p.stall.progress_time = sp::getDouble(nh, "stall_progress_time", p.stall.progress_time);
   p.stall.progress_distance = sp::getDouble(nh, "stall_progress_distance", p.stall.progress_distance);
+  p.back_up.after = sp::getDouble(nh, "back_up_after", p.back_up.after);
+  p.back_up.distance = sp::getDouble(nh, "back_up_distance", p.back_up.distance);
+  p.back_up.speed = sp::getDouble(nh, "back_up_speed", p.back_up.speed);
+  p.back_up.max_per_goal = sp::getInt(nh, "back_up_max", p.back_up.max_per_goal);
   auto& pr = p.prediction;
   pr.horizon = sp::getDouble(nh, "prediction_horizon", pr.horizon);
   pr.margin = sp::getDouble(nh, "predicted_social_margin", pr.margin);
   pr.norm_floor = sp::getDouble(ros::NodeHandle(nh, "predicted_social"), "norm_floor", pr.norm_floor);
+  p.social_count_wall_halo = sp::getBool(ros::NodeHandle(nh, "social"), "count_wall_halo", p.social_count_wall_halo);
+  p.carrot_line_of_sight = sp::getBool(ros::NodeHandle(nh, "heading"), "line_of_sight", p.carrot_line_of_sight);
   pr.velocity_scale = sp::getDouble(ros::NodeHandle(nh, "predicted_social"), "velocity_scale", pr.velocity_scale);
   p.control_period = control_period;
   try

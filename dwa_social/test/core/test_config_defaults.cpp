@@ -124,7 +124,13 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "stall_resume_distance", d.stall.resume_distance },
     { "stall_progress_time", d.stall.progress_time },
     { "stall_progress_distance", d.stall.progress_distance },
+    { "back_up_after", d.back_up.after },
+    { "back_up_distance", d.back_up.distance },
+    { "back_up_speed", d.back_up.speed },
+    { "back_up_max", static_cast<double>(d.back_up.max_per_goal) },
     { "evade_people", d.evade_people ? 1.0 : 0.0 },
+    { "social/count_wall_halo", d.social_count_wall_halo ? 1.0 : 0.0 },
+    { "heading/line_of_sight", d.carrot_line_of_sight ? 1.0 : 0.0 },
   };
   // The critic list: today's objective in scoring order (the struct's default).
   ASSERT_EQ(y.count("critics"), 1u) << "navigator.yaml lacks critics";

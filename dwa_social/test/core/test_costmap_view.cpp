@@ -374,6 +374,41 @@ TEST(CostmapViewConvention, RoundRobotNearAWallIsChargedTheCentreCostNotTheHaloU
   EXPECT_EQ(with.poseCost(near_wall).social, 230);
 }
 
+// social/count_wall_halo false: the centre cell is read like the rest of the footprint, so a round robot
+// beside a wall carries no social cost for the wall's halo (the clearance critic scores walls), while a
+// personal space (a cost the inflation does not explain) still counts, at the centre too.
+TEST(CostmapViewConvention, WithoutTheWallHaloTheCentreCellCountsOnlyWhatTheInflationDoesNotExplain)
+{
+  auto m = inflatedWall();
+  CostmapView view;
+  view.setFootprint(social_layer::core::makeCircularFootprint(0.2));
+  view.setInflation(inflationModel());
+  EXPECT_TRUE(view.countWallHalo()) << "the default counts it";
+  view.setCountWallHalo(false);
+  view.update(m.view());
+  const Pose2 near_wall{ 1.275, 2.025, 0.0 };  // centre cell 92: the wall's halo
+  PoseCost pc = view.poseCost(near_wall);
+  EXPECT_FALSE(pc.colliding());
+  EXPECT_EQ(pc.max_cost, costs::INSCRIBED_INFLATED_OBSTACLE);
+  EXPECT_EQ(pc.social, 0);
+  EXPECT_TRUE(view.isColliding(Pose2{ 1.175, 2.025, 0.0 })) << "collisions do not change";
+  // a personal space on the centre cell (beyond the inflation: 0.45 m from the wall)
+  m.setCost(28, 40, 120);
+  view.update(m.view());
+  EXPECT_EQ(view.poseCost(Pose2{ 1.425, 2.025, 0.0 }).social, 120);
+  // a personal space over the halo (130 where the halo is 92) counts at the centre as well
+  m.setCost(25, 40, 130);
+  view.update(m.view());
+  EXPECT_EQ(view.poseCost(near_wall).social, 130);
+  // without an inflation model nothing is known to be a halo: every cost counts, as before
+  CostmapView plain;
+  plain.setFootprint(social_layer::core::makeCircularFootprint(0.2));
+  plain.setCountWallHalo(false);
+  auto m2 = inflatedWall();
+  plain.update(m2.view());
+  EXPECT_EQ(plain.poseCost(near_wall).social, 152);
+}
+
 namespace
 {
 // Smallest true distance (m) from the robot centre to a door jamb whose faces lie inside cells (as a

@@ -83,6 +83,12 @@ public:
   CostmapView(bool unknown_is_lethal = true, double clearance_max = 1.0);
 
   void setOptions(bool unknown_is_lethal, double clearance_max);
+  //! Does the centre cell's wall halo (a cost the InflationModel explains) count as social cost? true
+  //! (the default, as before): the centre cell's cost below 253 always counts; false: the centre is read
+  //! like the rest of the footprint, only costs the inflation does not explain (a personal space). Without
+  //! a valid InflationModel every cost counts either way.
+  void setCountWallHalo(bool count) { count_wall_halo_ = count; }
+  bool countWallHalo() const { return count_wall_halo_; }
   //! The robot footprint (robot frame, m). Offsets are rebuilt lazily when the resolution changes.
   void setFootprint(const sl::Footprint& footprint);
   const sl::Footprint& footprint() const { return footprint_; }
@@ -139,6 +145,7 @@ private:
   bool unknown_is_lethal_;
   double clearance_max_;
   std::uint8_t social_floor_ = 0;
+  bool count_wall_halo_ = true;
   sl::Footprint footprint_;
   bool have_footprint_ = false;
   double offsets_resolution_ = 0.0;

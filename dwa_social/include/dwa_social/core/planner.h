@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "dwa_social/core/back_up.h"
 #include "dwa_social/core/costmap_view.h"
 #include "dwa_social/core/dynamic_window.h"
 #include "dwa_social/core/global_path.h"
@@ -100,6 +101,13 @@ public:
   //! 60 rejected (footprint x9); best moving v 0.10 w 0.00 G 0.13 (heading +0.45 velocity +0.20 social
   //! -0.52) < best v 0.00 w 0.00 G 0.22 (heading +0.50 ...)".
   std::string describeStandstill(double moving_speed = 0.05) const;
+  //! Backing up out of a corner (back_up.h) in the last cycle; the result's reason says why.
+  bool backingUp() const { return back_up_.active(); }
+  const BackUp& backUp() const { return back_up_; }
+  //! Why the last back-up that was due could not drive (something behind the robot); empty if none.
+  const std::string& backUpRefusal() const { return back_up_refusal_; }
+  //! A line for the host's log, once per event: a back-up began (its reason) or was refused; else empty.
+  std::string takeBackUpNote();
 
 private:
   //! The scorer's critics from params_.critics (critic_factory.h).
@@ -108,6 +116,11 @@ private:
   //! computeVelocityCommands without the stall relaxation's bookkeeping.
   PlanResult computeCommand(const Pose2& robot, double v, double w, const social_layer::core::GridView& grid);
   std::string summariseRejections() const;
+  //! The normal command `r` stands (or nothing was admissible) and every forward candidate (v >= the
+  //! stall relaxation's stall_speed) ran into an obstacle that is no tracked person's body (back_up.h).
+  bool cornered(const PlanResult& r) const;
+  //! The back-up recovery's turn after the normal command `r`: `r` itself, or backing up.
+  PlanResult backUpIfCornered(const Pose2& robot, double v, double w, const PlanResult& r);
   //! The last cycle's rejected candidates with |v| >= `min_speed` (m/s; 0 = all), counted by critic.
   std::map<std::string, std::size_t> rejectionsByCritic(double min_speed) const;
   double distanceToCollision(const Trajectory& traj, const FootprintStats& stats) const;
@@ -155,6 +168,9 @@ private:
   bool jerk_window_dropped_ = false;  // the last cycle fell back to the full V_d window
   double social_speed_limit_ = 0.0;  // m/s, V_s's forward limit in the last cycle
   StallRelaxation stall_;
+  BackUp back_up_;
+  std::string back_up_refusal_;
+  std::string back_up_note_;
   double social_scale_ = 1.0;
 };
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "dwa_social/core/back_up.h"
 #include "dwa_social/core/kinematic_limits.h"
 #include "dwa_social/core/people_prediction.h"
 #include "dwa_social/core/rollout.h"
@@ -55,7 +56,12 @@ struct PlannerParams
   GoalParams goal;
   double clearance_max = 1.0;  // m, "dist" when no obstacle is nearer (Fox's large constant), > 0
   double carrot_distance = 1.0;  // m, heading target this far along the global plan, > 0
+  //! The heading target is the farthest point up to carrot_distance the robot can reach in a straight
+  //! line (visible_carrot.h); false: always carrot_distance along.
+  bool carrot_line_of_sight = false;
   double social_norm_floor = 150.0;  // cost*s, social term normalised by max(largest, floor), >= 0
+  //! The social term counts the centre cell's wall halo (inflation cost) too (CostmapView::setCountWallHalo).
+  bool social_count_wall_halo = true;
   double path_norm_floor = 0.5;  // m, path term normalised by max(largest, floor), >= 0
   double progress_norm_floor = 0.25;  // m, progress term normalised by max(largest |progress|, floor), >= 0
   double oscillation_reset_dist = 0.05;  // m, travel that re-allows a direction flip, > 0
@@ -99,6 +105,8 @@ struct PlannerParams
   SocialSpeedLimitParams social_speed;
   //! Relaxing the social critics' weights when the robot stands still while following (stall_relaxation.h).
   StallRelaxationParams stall;
+  //! Backing up out of a corner where every forward trajectory runs into an obstacle (back_up.h).
+  BackUpParams back_up;
   PredictionParams prediction;  // predictive social critic (personal_space: the social layer's values)
 
   //! @throws std::invalid_argument naming the parameter and the allowed range.
