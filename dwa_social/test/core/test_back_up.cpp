@@ -12,10 +12,12 @@
 #include "dwa_social/core/planner.h"
 #include "social_layer/core/cost_values.h"
 #include "social_layer/core/costmap.h"
+#include "paint_rect.h"
 
 using namespace dwa_social::core;
 namespace costs = social_layer::costs;
 using social_layer::core::Costmap;
+using test::fillRect;
 
 namespace
 {
@@ -162,18 +164,6 @@ TEST(BackUp, ValidateNamesEveryBadParameter)
 // the window (v >= 0.06 m/s: 0.1 m or more in sim_time) runs into the box's inscribed band 0.05 m ahead.
 namespace
 {
-void fillRect(Costmap& m, double x0, double y0, double x1, double y1, std::uint8_t c)
-{
-  for (unsigned j = 0; j < m.sizeY(); ++j)
-    for (unsigned i = 0; i < m.sizeX(); ++i)
-    {
-      double x, y;
-      m.mapToWorld(i, j, x, y);
-      if (x >= x0 && x <= x1 && y >= y0 && y <= y1)
-        m.setCost(i, j, c);
-    }
-}
-
 // lethal in [x0, x1] x [y0, y1], its 0.2 m inscribed band around it (a round robot of radius 0.2)
 void box(Costmap& m, double x0, double y0, double x1, double y1)
 {

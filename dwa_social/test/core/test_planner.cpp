@@ -11,10 +11,12 @@
 #include "dwa_social/core/planner.h"
 #include "social_layer/core/cost_values.h"
 #include "social_layer/core/costmap.h"
+#include "paint_rect.h"
 
 using namespace dwa_social::core;
 namespace costs = social_layer::costs;
 using social_layer::core::Costmap;
+using test::fillRect;
 
 namespace
 {
@@ -34,17 +36,6 @@ Planner makePlanner(const PlannerParams& p = params())
   return planner;
 }
 
-void fillRect(Costmap& m, double x0, double y0, double x1, double y1, std::uint8_t c)
-{
-  for (unsigned j = 0; j < m.sizeY(); ++j)
-    for (unsigned i = 0; i < m.sizeX(); ++i)
-    {
-      double x, y;
-      m.mapToWorld(i, j, x, y);
-      if (x >= x0 && x <= x1 && y >= y0 && y <= y1)
-        m.setCost(i, j, c);
-    }
-}
 }  // namespace
 
 TEST(Planner, DrivesTowardsAGoalAhead)

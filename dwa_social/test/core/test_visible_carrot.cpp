@@ -11,26 +11,16 @@
 #include "scenario_world.h"
 #include "social_layer/core/cost_values.h"
 #include "social_layer/core/costmap.h"
+#include "paint_rect.h"
 
 using namespace dwa_social::core;
 namespace costs = social_layer::costs;
 using social_layer::core::Costmap;
+using test::fillRect;
 using social_layer::core::Point2;
 
 namespace
 {
-void fillRect(Costmap& m, double x0, double y0, double x1, double y1, std::uint8_t c)
-{
-  for (unsigned j = 0; j < m.sizeY(); ++j)
-    for (unsigned i = 0; i < m.sizeX(); ++i)
-    {
-      double x, y;
-      m.mapToWorld(i, j, x, y);
-      if (x >= x0 && x <= x1 && y >= y0 && y <= y1)
-        m.setCost(i, j, c);
-    }
-}
-
 // A jamb: lethal x in [2.0, 2.1], y <= 2.0, with its 0.2 m inscribed band (a round robot of radius 0.2).
 Costmap jamb()
 {
