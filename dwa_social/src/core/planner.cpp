@@ -163,6 +163,7 @@ void Planner::setGoal(const Pose2& goal)
   back_up_.reset();
   back_up_refusal_.clear();
   back_up_note_.clear();
+  relaxation_note_.clear();
   applySocialScale(1.0);
 }
 
@@ -346,9 +347,28 @@ PlanResult Planner::computeVelocityCommands(const Pose2& robot, double v, double
                             lengthLeft(plan_, nearestVertex(plan_, robot.x, robot.y), robot.x, robot.y,
                                        social_layer::core::Point2{ goal_.x, goal_.y }) :
                             std::numeric_limits<double>::quiet_NaN();
+    const double before = stall_.scale();
     stall_.update(params_.control_period, r.status == PlanStatus::kFollowing, r.v, robot, left);
+    if (stall_.scale() != before)
+    {
+      std::ostringstream note;
+      note << "stall relaxation: social weights x" << stall_.scale() << " (were x" << before << ")";
+      if (stall_.scale() < before)
+        note << ", the robot stood while following its plan"
+             << (stall_.progressSteps() > 0 ? " or made no progress along it" : "");
+      else
+        note << ", the robot moved on";
+      relaxation_note_ = note.str();
+    }
   }
   return r;
+}
+
+std::string Planner::takeRelaxationNote()
+{
+  std::string note;
+  note.swap(relaxation_note_);
+  return note;
 }
 
 std::string Planner::takeBackUpNote()

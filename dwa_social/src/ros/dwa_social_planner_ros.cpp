@@ -199,6 +199,9 @@ bool DWASocialPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel)
   const std::string back_up = planner_->takeBackUpNote();  // a back-up out of a corner began / was refused
   if (!back_up.empty())
     ROS_INFO("%s: %s", name_.c_str(), back_up.c_str());
+  const std::string relaxed = planner_->takeRelaxationNote();  // the social weights' scale changed
+  if (!relaxed.empty())
+    ROS_INFO("%s: %s", name_.c_str(), relaxed.c_str());
   switch (r.status)
   {
     case core::PlanStatus::kGoalReached:

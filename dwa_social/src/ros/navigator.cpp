@@ -484,6 +484,9 @@ core::PlanResult Navigator::controlOnce(bool first_cycle)
   const std::string back_up = planner_->takeBackUpNote();  // a back-up out of a corner began / was refused
   if (!back_up.empty())
     ROS_INFO("navigator: %s", back_up.c_str());
+  const std::string relaxed = planner_->takeRelaxationNote();  // the social weights' scale changed
+  if (!relaxed.empty())
+    ROS_INFO("navigator: %s", relaxed.c_str());
   return result;
 }
 

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cost_blob.h"
 #include "dwa_social/core/planner.h"
@@ -184,6 +187,43 @@ TEST(Planner, StallRelaxationFloorLetsARobotStandingAtADoorBesideAPersonDriveOn)
   EXPECT_DOUBLE_EQ(a.socialScale(), 0.125);
   ASSERT_GE(t_new, 0.0) << "still standing at the default floor";
   EXPECT_GE(t_new, 15.0) << "it drove before the relaxation passed the old floor: the scenario does not test the floor";
+}
+
+// The host's log line for the stall relaxation (Planner::takeRelaxationNote): once per change of the
+// social weights' scale, not every cycle; a new goal restores the weights without a line.
+TEST(Planner, RelaxationNoteSaysOnceWhenTheSocialWeightsChange)
+{
+  Costmap m(100, 100, 0.05, 0.0, 0.0);
+  test::paintGaussian(m, 1.45, 3.0, 250.0, 0.6, 100.0);  // a person's space the way forward enters
+  fillRect(m, 1.4, 0.0, 1.9, 2.4, costs::INSCRIBED_INFLATED_OBSTACLE);
+  fillRect(m, 1.4, 3.1, 1.9, 5.0, costs::INSCRIBED_INFLATED_OBSTACLE);
+  fillRect(m, 1.6, 0.0, 1.7, 2.2, costs::LETHAL_OBSTACLE);
+  fillRect(m, 1.6, 3.3, 1.7, 5.0, costs::LETHAL_OBSTACLE);
+  const Pose2 robot{ 0.795, 2.182, std::atan2(2.6 - 2.182, 1.65 - 0.795) };
+  PlannerParams p = params();
+  p.limits.acc_lim_x = 1.0;
+  Planner planner = makePlanner(p);
+  planner.setGoal(Pose2{ 4.0, 2.75, 0.0 });
+  planner.setPlan(Path2{ { robot.x, robot.y }, { 1.65, 2.6 }, { 4.0, 2.75 } });
+  std::vector<std::pair<double, std::string>> notes;
+  for (int k = 0; k < 110; ++k)  // 11 s held in place
+  {
+    planner.computeVelocityCommands(robot, 0.0, 0.0, m.view());
+    const std::string note = planner.takeRelaxationNote();
+    if (!note.empty())
+      notes.emplace_back(k * 0.1, note);
+    EXPECT_TRUE(planner.takeRelaxationNote().empty()) << "a note is taken once";
+  }
+  for (const auto& n : notes)
+    std::printf("%.1f s: %s\n", n.first, n.second.c_str());
+  ASSERT_EQ(notes.size(), 2u) << "one line per halving (after 5 and 10 s)";
+  EXPECT_NEAR(notes[0].first, 5.0, 0.15);
+  EXPECT_NE(notes[0].second.find("x0.5 (were x1)"), std::string::npos) << notes[0].second;
+  EXPECT_NE(notes[0].second.find("stood"), std::string::npos) << notes[0].second;
+  EXPECT_NE(notes[1].second.find("x0.25 (were x0.5)"), std::string::npos) << notes[1].second;
+  planner.setGoal(Pose2{ 4.0, 2.75, 0.0 });
+  EXPECT_TRUE(planner.takeRelaxationNote().empty());
+  EXPECT_DOUBLE_EQ(planner.socialScale(), 1.0);
 }
 
 TEST(Planner, NoAdmissibleTrajectoryGivesZeroCommandWithReason)

@@ -108,6 +108,9 @@ public:
   const std::string& backUpRefusal() const { return back_up_refusal_; }
   //! A line for the host's log, once per event: a back-up began (its reason) or was refused; else empty.
   std::string takeBackUpNote();
+  //! A line for the host's log when the stall relaxation changed the social weights' scale in the last
+  //! cycle (e.g. "stall relaxation: social weights x0.5 (were x1), the robot stood ..."); else empty.
+  std::string takeRelaxationNote();
 
 private:
   //! The scorer's critics from params_.critics (critic_factory.h).
@@ -171,6 +174,7 @@ private:
   BackUp back_up_;
   std::string back_up_refusal_;
   std::string back_up_note_;
+  std::string relaxation_note_;
   double social_scale_ = 1.0;
 };
 
