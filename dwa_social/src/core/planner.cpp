@@ -162,8 +162,7 @@ void Planner::setGoal(const Pose2& goal)
   stall_.reset();
   back_up_.reset();
   back_up_refusal_.clear();
-  back_up_note_.clear();
-  relaxation_note_.clear();
+  log_notes_.clear();
   applySocialScale(1.0);
 }
 
@@ -358,24 +357,17 @@ PlanResult Planner::computeVelocityCommands(const Pose2& robot, double v, double
              << (stall_.progressSteps() > 0 ? " or made no progress along it" : "");
       else
         note << ", the robot moved on";
-      relaxation_note_ = note.str();
+      log_notes_.push_back(note.str());
     }
   }
   return r;
 }
 
-std::string Planner::takeRelaxationNote()
+std::vector<std::string> Planner::takeLogNotes()
 {
-  std::string note;
-  note.swap(relaxation_note_);
-  return note;
-}
-
-std::string Planner::takeBackUpNote()
-{
-  std::string note;
-  note.swap(back_up_note_);
-  return note;
+  std::vector<std::string> notes;
+  notes.swap(log_notes_);
+  return notes;
 }
 
 bool Planner::cornered(const PlanResult& r) const
@@ -461,7 +453,7 @@ PlanResult Planner::backUpIfCornered(const Pose2& robot, double v, double w, con
   {
     back_up_.stop();
     back_up_refusal_ = refused.str();
-    back_up_note_ = back_up_refusal_;
+    log_notes_.push_back(back_up_refusal_);
     return r;
   }
   PlanResult b;
@@ -485,7 +477,7 @@ PlanResult Planner::backUpIfCornered(const Pose2& robot, double v, double w, con
   }
   b.reason = reason.str();
   if (!was_active)
-    back_up_note_ = b.reason;
+    log_notes_.push_back(b.reason);
   rememberCommand(false, 0.0);  // not a planned sample: no jerk memory
   return b;
 }

@@ -196,12 +196,9 @@ bool DWASocialPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel)
   scores_pub_.publish(ros_glue::criticScores(*planner_, r));
   if (runner_up_pub_.getNumSubscribers() > 0)
     runner_up_pub_.publish(ros_glue::runnerUpScores(*planner_, r));
-  const std::string back_up = planner_->takeBackUpNote();  // a back-up out of a corner began / was refused
-  if (!back_up.empty())
-    ROS_INFO("%s: %s", name_.c_str(), back_up.c_str());
-  const std::string relaxed = planner_->takeRelaxationNote();  // the social weights' scale changed
-  if (!relaxed.empty())
-    ROS_INFO("%s: %s", name_.c_str(), relaxed.c_str());
+  // the stall relaxation's scale changed, a back-up out of a corner began / was refused
+  for (const std::string& note : planner_->takeLogNotes())
+    ROS_INFO("%s: %s", name_.c_str(), note.c_str());
   switch (r.status)
   {
     case core::PlanStatus::kGoalReached:

@@ -481,12 +481,9 @@ core::PlanResult Navigator::controlOnce(bool first_cycle)
   }
   if (standing_for_ == 0.0)
     standstill_next_report_ = kStandstillReport;
-  const std::string back_up = planner_->takeBackUpNote();  // a back-up out of a corner began / was refused
-  if (!back_up.empty())
-    ROS_INFO("navigator: %s", back_up.c_str());
-  const std::string relaxed = planner_->takeRelaxationNote();  // the social weights' scale changed
-  if (!relaxed.empty())
-    ROS_INFO("navigator: %s", relaxed.c_str());
+  // the stall relaxation's scale changed, a back-up out of a corner began / was refused
+  for (const std::string& note : planner_->takeLogNotes())
+    ROS_INFO("navigator: %s", note.c_str());
   return result;
 }
 

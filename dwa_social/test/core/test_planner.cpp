@@ -145,6 +145,26 @@ double secondsUntilItDrives(Planner& planner, const Costmap& m, const Pose2& rob
   }
   return -1.0;
 }
+
+// A wall at x in [1.6, 1.7] with a 1.1 m door (y in [2.2, 3.3]), its inscribed band; a person (round
+// Gaussian: amplitude 250, sigma 0.6 m, drawn where >= 100) at (1.45, 3.0) before the door's upper half.
+Costmap doorBesideAPerson()
+{
+  Costmap m(100, 100, 0.05, 0.0, 0.0);
+  fillRect(m, 1.4, 0.0, 1.9, 2.4, costs::INSCRIBED_INFLATED_OBSTACLE);
+  fillRect(m, 1.4, 3.1, 1.9, 5.0, costs::INSCRIBED_INFLATED_OBSTACLE);
+  fillRect(m, 1.6, 0.0, 1.7, 2.2, costs::LETHAL_OBSTACLE);
+  fillRect(m, 1.6, 3.3, 1.7, 5.0, costs::LETHAL_OBSTACLE);
+  test::paintGaussian(m, 1.45, 3.0, 250.0, 0.6, 100.0);
+  return m;
+}
+// The robot 0.95 m from him, facing the door's lower half, where the plan goes through to the goal.
+const Pose2 kBeforeTheDoor{ 0.795, 2.182, std::atan2(2.6 - 2.182, 1.65 - 0.795) };
+const Pose2 kThroughTheDoor{ 4.0, 2.75, 0.0 };
+Path2 planThroughTheDoor()
+{
+  return Path2{ { kBeforeTheDoor.x, kBeforeTheDoor.y }, { 1.65, 2.6 }, { kThroughTheDoor.x, kThroughTheDoor.y } };
+}
 }  // namespace
 
 // The stall relaxation's floor (session 12, doorway tuning worlds 23021, 23029, 31002, 31012 of social_sim):
@@ -157,16 +177,8 @@ double secondsUntilItDrives(Planner& planner, const Costmap& m, const Pose2& rob
 // drives after 20 s. Held in place: the planner gets the same state every cycle.
 TEST(Planner, StallRelaxationFloorLetsARobotStandingAtADoorBesideAPersonDriveOn)
 {
-  // a wall at x in [1.6, 1.7] with a 1.1 m door (y in [2.2, 3.3]), its inscribed band; a person (round
-  // Gaussian: amplitude 250, sigma 0.6 m, drawn where >= 100) at (1.45, 3.0) before the door's upper
-  // half; the robot 0.95 m from him, facing the door's lower half, where the plan goes through
-  Costmap m(100, 100, 0.05, 0.0, 0.0);
-  fillRect(m, 1.4, 0.0, 1.9, 2.4, costs::INSCRIBED_INFLATED_OBSTACLE);
-  fillRect(m, 1.4, 3.1, 1.9, 5.0, costs::INSCRIBED_INFLATED_OBSTACLE);
-  fillRect(m, 1.6, 0.0, 1.7, 2.2, costs::LETHAL_OBSTACLE);
-  fillRect(m, 1.6, 3.3, 1.7, 5.0, costs::LETHAL_OBSTACLE);
-  test::paintGaussian(m, 1.45, 3.0, 250.0, 0.6, 100.0);
-  const Pose2 robot{ 0.795, 2.182, std::atan2(2.6 - 2.182, 1.65 - 0.795) };
+  const Costmap m = doorBesideAPerson();
+  const Pose2 robot = kBeforeTheDoor;
   PlannerParams p = params();
   p.limits.acc_lim_x = 1.0;  // from standstill the window reaches 0.1 m/s
   ASSERT_DOUBLE_EQ(p.stall.min_scale, 0.03125) << "the default floor";
@@ -175,8 +187,8 @@ TEST(Planner, StallRelaxationFloorLetsARobotStandingAtADoorBesideAPersonDriveOn)
   Planner a = makePlanner(old_floor), b = makePlanner(p);
   for (Planner* planner : { &a, &b })
   {
-    planner->setGoal(Pose2{ 4.0, 2.75, 0.0 });
-    planner->setPlan(Path2{ { robot.x, robot.y }, { 1.65, 2.6 }, { 4.0, 2.75 } });
+    planner->setGoal(kThroughTheDoor);
+    planner->setPlan(planThroughTheDoor());
   }
   const double t_old = secondsUntilItDrives(a, m, robot, 40.0);
   const std::string why_old = a.describeStandstill(0.05);
@@ -189,30 +201,24 @@ TEST(Planner, StallRelaxationFloorLetsARobotStandingAtADoorBesideAPersonDriveOn)
   EXPECT_GE(t_new, 15.0) << "it drove before the relaxation passed the old floor: the scenario does not test the floor";
 }
 
-// The host's log line for the stall relaxation (Planner::takeRelaxationNote): once per change of the
+// The host's log line for the stall relaxation (Planner::takeLogNotes): once per change of the
 // social weights' scale, not every cycle; a new goal restores the weights without a line.
 TEST(Planner, RelaxationNoteSaysOnceWhenTheSocialWeightsChange)
 {
-  Costmap m(100, 100, 0.05, 0.0, 0.0);
-  test::paintGaussian(m, 1.45, 3.0, 250.0, 0.6, 100.0);  // a person's space the way forward enters
-  fillRect(m, 1.4, 0.0, 1.9, 2.4, costs::INSCRIBED_INFLATED_OBSTACLE);
-  fillRect(m, 1.4, 3.1, 1.9, 5.0, costs::INSCRIBED_INFLATED_OBSTACLE);
-  fillRect(m, 1.6, 0.0, 1.7, 2.2, costs::LETHAL_OBSTACLE);
-  fillRect(m, 1.6, 3.3, 1.7, 5.0, costs::LETHAL_OBSTACLE);
-  const Pose2 robot{ 0.795, 2.182, std::atan2(2.6 - 2.182, 1.65 - 0.795) };
+  const Costmap m = doorBesideAPerson();
+  const Pose2 robot = kBeforeTheDoor;
   PlannerParams p = params();
   p.limits.acc_lim_x = 1.0;
   Planner planner = makePlanner(p);
-  planner.setGoal(Pose2{ 4.0, 2.75, 0.0 });
-  planner.setPlan(Path2{ { robot.x, robot.y }, { 1.65, 2.6 }, { 4.0, 2.75 } });
+  planner.setGoal(kThroughTheDoor);
+  planner.setPlan(planThroughTheDoor());
   std::vector<std::pair<double, std::string>> notes;
   for (int k = 0; k < 110; ++k)  // 11 s held in place
   {
     planner.computeVelocityCommands(robot, 0.0, 0.0, m.view());
-    const std::string note = planner.takeRelaxationNote();
-    if (!note.empty())
+    for (const std::string& note : planner.takeLogNotes())
       notes.emplace_back(k * 0.1, note);
-    EXPECT_TRUE(planner.takeRelaxationNote().empty()) << "a note is taken once";
+    EXPECT_TRUE(planner.takeLogNotes().empty()) << "a note is taken once";
   }
   for (const auto& n : notes)
     std::printf("%.1f s: %s\n", n.first, n.second.c_str());
@@ -221,8 +227,8 @@ TEST(Planner, RelaxationNoteSaysOnceWhenTheSocialWeightsChange)
   EXPECT_NE(notes[0].second.find("x0.5 (were x1)"), std::string::npos) << notes[0].second;
   EXPECT_NE(notes[0].second.find("stood"), std::string::npos) << notes[0].second;
   EXPECT_NE(notes[1].second.find("x0.25 (were x0.5)"), std::string::npos) << notes[1].second;
-  planner.setGoal(Pose2{ 4.0, 2.75, 0.0 });
-  EXPECT_TRUE(planner.takeRelaxationNote().empty());
+  planner.setGoal(kThroughTheDoor);
+  EXPECT_TRUE(planner.takeLogNotes().empty());
   EXPECT_DOUBLE_EQ(planner.socialScale(), 1.0);
 }
 

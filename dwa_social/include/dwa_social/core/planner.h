@@ -106,11 +106,10 @@ public:
   const BackUp& backUp() const { return back_up_; }
   //! Why the last back-up that was due could not drive (something behind the robot); empty if none.
   const std::string& backUpRefusal() const { return back_up_refusal_; }
-  //! A line for the host's log, once per event: a back-up began (its reason) or was refused; else empty.
-  std::string takeBackUpNote();
-  //! A line for the host's log when the stall relaxation changed the social weights' scale in the last
-  //! cycle (e.g. "stall relaxation: social weights x0.5 (were x1), the robot stood ..."); else empty.
-  std::string takeRelaxationNote();
+  //! Lines for the host's log (INFO), each once, since the last call: the stall relaxation changed the
+  //! social weights' scale ("stall relaxation: social weights x0.5 (were x1), the robot stood ..."), a
+  //! back-up began (its reason) or a due one was refused.
+  std::vector<std::string> takeLogNotes();
 
 private:
   //! The scorer's critics from params_.critics (critic_factory.h).
@@ -173,8 +172,7 @@ private:
   StallRelaxation stall_;
   BackUp back_up_;
   std::string back_up_refusal_;
-  std::string back_up_note_;
-  std::string relaxation_note_;
+  std::vector<std::string> log_notes_;  // takeLogNotes()
   double social_scale_ = 1.0;
 };
 
