@@ -99,7 +99,8 @@ std::unique_ptr<Critic> makeCritic(const std::string& name, const PlannerParams&
   if (name == "oscillation")
     return std::make_unique<critics::OscillationCritic>(p.oscillation_reset_dist, p.oscillation_reset_angle);
   if (name == "heading")
-    return std::make_unique<critics::HeadingCritic>(scale, p.carrot_distance, p.carrot_line_of_sight);
+    return std::make_unique<critics::HeadingCritic>(scale, p.carrot_distance, p.carrot_line_of_sight,
+                                                    p.heading_max_angle);
   if (name == "clearance")
     return std::make_unique<critics::ClearanceCritic>(scale);
   if (name == "velocity")
@@ -127,6 +128,7 @@ void configureCritic(Critic& critic, const PlannerParams& p)
   {
     static_cast<critics::HeadingCritic&>(critic).setCarrotDistance(p.carrot_distance);
     static_cast<critics::HeadingCritic&>(critic).setLineOfSight(p.carrot_line_of_sight);
+    static_cast<critics::HeadingCritic&>(critic).setMaxAngle(p.heading_max_angle);
   }
   else if (name == "social")
     static_cast<critics::SocialCostCritic&>(critic).setNormalisationFloor(p.social_norm_floor);

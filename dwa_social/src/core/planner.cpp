@@ -163,6 +163,7 @@ void Planner::setGoal(const Pose2& goal)
   back_up_.reset();
   back_up_refusal_.clear();
   log_notes_.clear();
+  evading_ = false;
   applySocialScale(1.0);
 }
 
@@ -575,10 +576,16 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
     why << (r.v < 0.0 ? "evading backwards" : "evading") << ": a person is predicted to come within " << kept
         << " m of the robot otherwise";
     r.reason = why.str();
+    if (!evading_)
+      log_notes_.push_back(r.reason);
+    evading_ = true;
     scorer_.onCommand(robot, r.v, r.w);
     rememberCommand(true, r.w);
     return r;
   }
+  if (evading_)
+    log_notes_.push_back("evasion over: no person is predicted to come too near with the normal command");
+  evading_ = false;
   if (best < 0)
   {
     rememberCommand(false, 0.0);
@@ -617,8 +624,10 @@ int Planner::evasiveCandidate(const Pose2& robot, double v, double w, int best, 
   double pick_distance = kept_distance + kEvasionGain;
   for (std::size_t i = 0; i < candidate_count_; ++i)
   {
-    // only trajectories nothing but the prediction refused (no obstacle, admissible, no oscillation)
-    if (table_.rejected(i) && std::string(table_.rejection(i).critic) != "predicted_social")
+    // only trajectories nothing but the prediction or heading/max_angle refused (no obstacle, admissible,
+    // no oscillation): getting out of a walker's way may take a turn that a loop guard refuses otherwise
+    if (table_.rejected(i) && std::string(table_.rejection(i).critic) != "predicted_social" &&
+        std::string(table_.rejection(i).critic) != "heading")
       continue;
     const double d = minPredictedDistance(candidates_[i], people_, horizon, look_ahead, params_.evasion_time_step);
     if (d > pick_distance)

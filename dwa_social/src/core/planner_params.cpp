@@ -45,6 +45,8 @@ void PlannerParams::validate() const
   requireParam(goal.rotate_gain > 0.0, "rotate_gain", goal.rotate_gain, "> 0 (1/s)");
   requireParam(clearance_max > 0.0, "clearance_max", clearance_max, "> 0 (m)");
   requireParam(carrot_distance > 0.0, "carrot_distance", carrot_distance, "> 0 (m)");
+  requireParam(heading_max_angle >= 0.0 && heading_max_angle < M_PI, "heading/max_angle", heading_max_angle,
+               "in [0, pi) (rad; 0 = off)");
   requireParam(social_norm_floor >= 0.0, "social_norm_floor", social_norm_floor, ">= 0 (cost*s)");
   requireParam(path_norm_floor >= 0.0, "path_norm_floor", path_norm_floor, ">= 0 (m)");
   requireParam(oscillation_reset_dist > 0.0, "oscillation_reset_dist", oscillation_reset_dist, "> 0 (m)");

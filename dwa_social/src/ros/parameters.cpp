@@ -38,6 +38,7 @@ const std::vector<CriticParam>& criticParams()
     { "oscillation", "reset_angle", &P::oscillation_reset_angle, nullptr },
     { "heading", "scale", nullptr, &W::heading },
     { "heading", "carrot_distance", &P::carrot_distance, nullptr },
+    { "heading", "max_angle", &P::heading_max_angle, nullptr },
     { "clearance", "scale", nullptr, &W::clearance },
     { "velocity", "scale", nullptr, &W::velocity },
     { "social", "scale", nullptr, &W::social },

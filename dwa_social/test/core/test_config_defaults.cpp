@@ -131,6 +131,7 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "evade_people", d.evade_people ? 1.0 : 0.0 },
     { "social/count_wall_halo", d.social_count_wall_halo ? 1.0 : 0.0 },
     { "heading/line_of_sight", d.carrot_line_of_sight ? 1.0 : 0.0 },
+    { "heading/max_angle", d.heading_max_angle },
   };
   // The critic list: today's objective in scoring order (the struct's default).
   ASSERT_EQ(y.count("critics"), 1u) << "navigator.yaml lacks critics";

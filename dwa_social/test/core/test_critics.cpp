@@ -89,6 +89,55 @@ TEST(HeadingCritic, AimsAtACarrotOnThePlanWhenTheGoalIsFar)
   EXPECT_NEAR(h.target().x, 4.0, 1e-12);
 }
 
+TEST(HeadingCritic, MaxAngleRejectsDrivingAwayFromTheTargetButNeverTurningInPlaceOrTurningBack)
+{
+  core::CriticContext ctx;
+  ctx.robot = Pose2{ 0, 0, 0 };
+  ctx.goal = Pose2{ 5.0, 0.0, 0.0 };
+  core::FootprintStats s;
+  critics::HeadingCritic off(1.0, 1.0);  // max_angle 0: scores only, as before
+  off.prepare(ctx);
+  EXPECT_TRUE(off.score(endingAt(Pose2{ 0.1, -0.3, -2.5 }, 0.5, -1.0), s).ok);
+
+  critics::HeadingCritic h(1.0, 1.0, false, M_PI / 2);
+  h.prepare(ctx);  // the robot faces the goal: theta_g 0
+  EXPECT_TRUE(h.score(endingAt(Pose2{ 0.5, 0.0, 0.0 }, 0.5), s).ok);
+  EXPECT_TRUE(h.score(endingAt(Pose2{ 0.3, -0.3, -1.2 }, 0.5, -0.7), s).ok);  // a swerve within 90 deg
+  const core::CriticScore loop = h.score(endingAt(Pose2{ 0.1, -0.4, -2.5 }, 0.5, -1.0), s);  // a loop's first half
+  EXPECT_FALSE(loop.ok);
+  EXPECT_STREQ(loop.reason, critics::HeadingCritic::kRejectReason);
+  EXPECT_NEAR(loop.detail, 2.5, 1e-9);  // the end's angle to the route's direction (robot -> goal), rad
+  EXPECT_TRUE(h.score(endingAt(Pose2{ 0.0, 0.0, -2.5 }, 0.0, -1.0), s).ok);  // turning in place
+  EXPECT_TRUE(h.score(endingAt(Pose2{ -0.2, 0.0, 0.0 }, -0.1), s).ok);  // reversing
+
+  // A robot already facing away (theta_g 2.8 rad) may arc back toward the goal, not farther away.
+  ctx.robot = Pose2{ 0, 0, 2.8 };
+  h.prepare(ctx);
+  EXPECT_TRUE(h.score(endingAt(Pose2{ -0.3, 0.2, 2.2 }, 0.4, -0.6), s).ok);
+  EXPECT_FALSE(h.score(endingAt(Pose2{ -0.4, 0.0, 3.1 }, 0.4, 0.3), s).ok);
+  // and the rejection follows a live retune
+  h.setMaxAngle(0.0);
+  EXPECT_TRUE(h.score(endingAt(Pose2{ -0.4, 0.0, 3.1 }, 0.4, 0.3), s).ok);
+}
+
+TEST(HeadingCritic, MaxAngleJudgesTheRouteDirectionSeenFromTheRobotSoANearGoalCanBeDrivenPast)
+{
+  core::FootprintStats s;
+  critics::HeadingCritic h(1.0, 1.0, false, 2.0);
+  core::CriticContext ctx;
+  ctx.robot = Pose2{ 0, 0, 0 };
+  ctx.goal = Pose2{ 0.3, 0.0, 0.0 };
+  h.prepare(ctx);
+  // the end lies 0.5 m past the goal, which it sees behind it: no turn away from the route
+  const Trajectory past = endingAt(Pose2{ 0.8, 0.0, 0.0 }, 0.5);
+  EXPECT_TRUE(h.score(past, s).ok);
+  EXPECT_LT(h.score(past, s).raw, 0.1);  // the heading term itself still dislikes it
+  // on the goal (within 0.05 m) the route has no direction: nothing is refused
+  ctx.goal = Pose2{ 0.02, 0.0, 0.0 };
+  h.prepare(ctx);
+  EXPECT_TRUE(h.score(endingAt(Pose2{ 0.1, -0.4, -2.9 }, 0.5, -1.0), s).ok);
+}
+
 TEST(ClearanceCritic, ReturnsTheTrajectorysMinimumClearance)
 {
   critics::ClearanceCritic c(1.0);

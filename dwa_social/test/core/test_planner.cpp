@@ -329,6 +329,34 @@ TEST(Planner, ReverseEvasionBacksAwayFromAWalkerCrossingJustAhead)
   EXPECT_GE(walled.v, 0.0) << "reversed into the wall behind: " << walled.reason;
 }
 
+// An evasion is one INFO line when it begins and one when it ends (Planner::takeLogNotes), not one per cycle.
+TEST(Planner, EvasionNoteSaysOnceWhenItBeginsAndWhenItEnds)
+{
+  const PredictedPerson walker{ social_layer::core::PersonState{ 1.4, 3.5, 0.0, -1.0 }, 0.0 };
+  const Pose2 robot{ 1.0, 2.5, 0.0 };
+  Costmap m(100, 100, 0.05, 0.0, 0.0, costs::FREE_SPACE);
+  PlannerParams p = params();
+  p.evasion_reverse_speed = 0.2;  // as above: the evasion backs away from the walker
+  p.evasion_time_step = 0.1;
+  Planner planner = makePlanner(p);
+  planner.setGoal(Pose2{ 4.5, 2.5, 0.0 });
+  planner.setPeople({ walker });
+  const PlanResult first = planner.computeVelocityCommands(robot, 0.0, 0.0, m.view());
+  ASSERT_NE(first.reason.find("evading"), std::string::npos) << first.reason;
+  std::vector<std::string> notes = planner.takeLogNotes();
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0], first.reason);
+  planner.computeVelocityCommands(robot, 0.0, 0.0, m.view());
+  EXPECT_TRUE(planner.takeLogNotes().empty()) << "still evading: no new line";
+  planner.setPeople({});
+  planner.computeVelocityCommands(robot, 0.0, 0.0, m.view());
+  notes = planner.takeLogNotes();
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("evasion over"), std::string::npos) << notes[0];
+  planner.computeVelocityCommands(robot, 0.0, 0.0, m.view());
+  EXPECT_TRUE(planner.takeLogNotes().empty());
+}
+
 TEST(Planner, FastTowardsAnObstacleBeyondTheHorizonIsNotAdmissible)
 {
   // A short horizon: the wall is beyond the simulated arc but within the braking distance.

@@ -470,3 +470,86 @@ TEST(Scenario, AWalkerWhoWillCrossBehindTheRobotDoesNotMakeItGiveWay)
   EXPECT_LT(path_b, 8.3);
   EXPECT_LT(b.time + 2.0, a.time) << "scenario sanity: the walker's drawn egg should make the robot give way";
 }
+
+namespace
+{
+// rad: the largest angle between the robot's heading and the route's direction (+x) while it drove
+// (>= 0.03 m per 0.1 s step), over the run; a loop reaches pi.
+double largestTurnAwayWhileDriving(const Outcome& out)
+{
+  double worst = 0.0;
+  for (std::size_t k = 1; k < out.poses.size(); ++k)
+  {
+    const double step = std::hypot(out.poses[k].x - out.poses[k - 1].x, out.poses[k].y - out.poses[k - 1].y);
+    if (step >= 0.03)
+      worst = std::max(worst, std::fabs(std::remainder(out.poses[k].theta, 2.0 * M_PI)));
+  }
+  return worst;
+}
+
+// A corridor `width` m wide along y = 6 with an inattentive walker coming down it at `speed`, `walker_dy` m
+// to the robot's left; the navigator's limits and weights (the struct's defaults are navigator.yaml's,
+// test_config_defaults), its local inflation and its costmaps' standing-people-only drawing.
+Outcome runCorridorWalker(double width, double speed, double walker_dy, double max_angle)
+{
+  const double y0 = 6.0;
+  World corridor({ Box{ 0.0, 0.0, 18.0, y0 - 0.5 * width }, Box{ 0.0, y0 + 0.5 * width, 18.0, 12.0 } }, true, 18.0,
+                 0.35);
+  corridor.predictPeople(true);
+  corridor.drawMovingPeople(false);
+  const auto walker = [=](double t) {
+    return std::vector<sl::PersonState>{ sl::PersonState{ 16.5 - speed * t, y0 + walker_dy, -speed, 0.0 } };
+  };
+  dwa_social::core::PlannerParams p;
+  p.heading_max_angle = max_angle;
+  return corridor.run(Pose2{ 1.0, y0, 0.0 }, Pose2{ 16.0, y0, 0.0 }, 60.0, walker, p);
+}
+}  // namespace
+
+// Session 14. In a 2.54 m corridor (generated head_on world 37005's width) a walker coming at the robot makes
+// today's objective turn toward a wall and drive a full circle through his personal space in half the
+// runs: the velocity term pays for speed in any direction. heading/max_angle (2 rad) refuses forward
+// trajectories that turn farther from the route than that (and than the robot already faces): no run loops,
+// and each reaches the goal sooner.
+TEST(Scenario, HeadingMaxAngleStopsTheLoopsPastAWalkerInANarrowCorridor)
+{
+  int loops_before = 0;
+  double time_before = 0.0, time_after = 0.0;
+  for (const double speed : { 0.8, 1.0, 1.3 })
+    for (const double dy : { 0.0, 0.3 })
+    {
+      const Outcome before = runCorridorWalker(2.54, speed, dy, 0.0);
+      const Outcome after = runCorridorWalker(2.54, speed, dy, 2.0);
+      const double turn_before = largestTurnAwayWhileDriving(before), turn_after = largestTurnAwayWhileDriving(after);
+      std::printf("walker %.1f m/s, %+.1f m: max_angle off %s %.1f s, turned %.2f rad, min %.2f m | 2.0 %s %.1f s, "
+                  "turned %.2f rad, min %.2f m\n",
+                  speed, dy, before.reached ? "reached" : "NOT reached", before.time, turn_before,
+                  before.min_person_distance, after.reached ? "reached" : "NOT reached", after.time, turn_after,
+                  after.min_person_distance);
+      loops_before += turn_before > 2.5;
+      time_before += before.time;
+      time_after += after.time;
+      EXPECT_TRUE(after.reached) << "walker " << speed << " m/s, " << dy << " m";
+      EXPECT_LT(turn_after, 2.3) << "walker " << speed << " m/s, " << dy << " m: looped";
+      EXPECT_GT(after.min_box_distance, World::kRobotRadius);
+    }
+  EXPECT_GE(loops_before, 3) << "scenario sanity: without the guard the robot should loop in half the runs";
+  EXPECT_LT(time_after, time_before);
+}
+
+// The same rule must not stop a swerve out of the way of a fast walker on the robot's line (generated
+// head_on world 37002: 3 m corridor, an inattentive walker at 1.56 m/s): a full-rate swerve's 1.7 s rollout
+// ends beyond 2 rad, but the evasion (evasion.h) may take it, so the robot gets out of his way as it does
+// without the guard.
+TEST(Scenario, HeadingMaxAngleLeavesTheEvasionItsSwerve)
+{
+  for (const double max_angle : { 0.0, 2.0 })
+  {
+    const Outcome out = runCorridorWalker(3.0, 1.56, 0.04, max_angle);
+    std::printf("max_angle %.1f: %s after %.1f s, min person distance %.2f m, turned %.2f rad\n", max_angle,
+                out.reached ? "reached" : "NOT reached", out.time, out.min_person_distance,
+                largestTurnAwayWhileDriving(out));
+    EXPECT_TRUE(out.reached) << "max_angle " << max_angle;
+    EXPECT_GT(out.min_person_distance, 0.25 + World::kRobotRadius) << "max_angle " << max_angle << ": walked into";
+  }
+}

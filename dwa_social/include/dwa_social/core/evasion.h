@@ -7,8 +7,8 @@
 // walked into (dev suite: all three overtaken worlds, contacts in crowd_hall; none of them the robot's
 // fault by the suite's rule, all of them failed episodes). When standing still would let a predicted
 // person come within that distance, the planner instead takes, among the trajectories refused by
-// nothing but predicted_social (never one that touches an obstacle, is inadmissible or reverses
-// against the oscillation guard), the one that keeps the largest predicted distance to everybody -
+// nothing but predicted_social or heading/max_angle (never one that touches an obstacle, is inadmissible
+// or reverses against the oscillation guard), the one that keeps the largest predicted distance to everybody -
 // if it keeps clearly more than standing still. People who yield get the same room as before: a person
 // predicted to stop short of the robot does not trigger it. Opt-in (PlannerParams): with
 // evasion_reverse_speed > 0 the reversing part of V_d is rolled out too (footprint and V_a checked as

@@ -108,7 +108,8 @@ public:
   const std::string& backUpRefusal() const { return back_up_refusal_; }
   //! Lines for the host's log (INFO), each once, since the last call: the stall relaxation changed the
   //! social weights' scale ("stall relaxation: social weights x0.5 (were x1), the robot stood ..."), a
-  //! back-up began (its reason) or a due one was refused.
+  //! back-up began (its reason) or a due one was refused, an evasion of a predicted person began
+  //! ("evading: a person is predicted to come within 0.42 m of the robot otherwise") or ended.
   std::vector<std::string> takeLogNotes();
 
 private:
@@ -173,6 +174,7 @@ private:
   BackUp back_up_;
   std::string back_up_refusal_;
   std::vector<std::string> log_notes_;  // takeLogNotes()
+  bool evading_ = false;  // the last cycle's command was an evasion (for the notes at its start and end)
   double social_scale_ = 1.0;
 };
 

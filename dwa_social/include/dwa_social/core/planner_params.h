@@ -59,6 +59,11 @@ struct PlannerParams
   //! The heading target is the farthest point up to carrot_distance the robot can reach in a straight
   //! line (visible_carrot.h); false: always carrot_distance along.
   bool carrot_line_of_sight = false;
+  //! rad, [0, pi): a forward trajectory (v > 0) whose end pose faces farther than this from the heading
+  //! target, and farther than the robot does now, is rejected (HeadingCritic): the robot may not drive a
+  //! loop or turn its back on its route, but may always turn in place or arc back toward it; the evasion
+  //! (evasion.h) may still take such a trajectory. 0 = off.
+  double heading_max_angle = 2.0;
   double social_norm_floor = 150.0;  // cost*s, social term normalised by max(largest, floor), >= 0
   //! The social term counts the centre cell's wall halo (inflation cost) too (CostmapView::setCountWallHalo).
   bool social_count_wall_halo = true;
