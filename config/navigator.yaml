@@ -113,10 +113,11 @@ DWASocialPlannerROS:
     # carrot behind a corner (a door's jamb reached at an angle), whose straight line points into the
     # jamb. bool, default false.
     line_of_sight: false
-    # A forward trajectory whose end faces farther than this from the heading target, and farther than the
-    # robot faces now, is rejected: no driving loops or turning the robot's back on its route among people;
-    # turning in place or arcing back toward the route is always allowed, and an evasion of a walker may still
-    # take such a trajectory. rad, [0, pi), 0 = off, default 2.0 (115 deg; session 14).
+    # Loop guard: a forward trajectory whose end faces farther than this from the route's direction (robot ->
+    # heading target, seen from the robot), and farther than the robot faces now, is rejected: no full-speed
+    # loops among people. Turning in place, reversing and arcing back toward the route are always allowed,
+    # nothing is refused within 0.05 m of the target, and an evasion of a walker may still take such a
+    # trajectory. rad, [0, pi), 0 = off, default 2.0 (115 deg; session 14).
     max_angle: 2.0
   clearance:
     # beta: dist, clearance to the nearest lethal cell along the trajectory. >= 0, default 0.2. Live-tunable.

@@ -59,8 +59,9 @@ struct PlannerParams
   //! The heading target is the farthest point up to carrot_distance the robot can reach in a straight
   //! line (visible_carrot.h); false: always carrot_distance along.
   bool carrot_line_of_sight = false;
-  //! rad, [0, pi): a forward trajectory (v > 0) whose end pose faces farther than this from the heading
-  //! target, and farther than the robot does now, is rejected (HeadingCritic): the robot may not drive a
+  //! rad, [0, pi): a forward trajectory (v > 0) whose end pose faces farther than this from the route's
+  //! direction (robot -> heading target, seen from the robot) and farther than the robot does now is
+  //! rejected (HeadingCritic; nothing within 0.05 m of the target): the robot may not drive a
   //! loop or turn its back on its route, but may always turn in place or arc back toward it; the evasion
   //! (evasion.h) may still take such a trajectory. 0 = off.
   double heading_max_angle = 2.0;
