@@ -52,6 +52,7 @@ if [ "${PIPESTATUS[0]}" -ne 0 ]; then echo "smoke suite checks failed"; status=1
 "$PY" - "$RESULTS" <<'PYEOF'
 import glob, sys, xml.etree.ElementTree as ET
 tests = failures = errors = skipped = 0
+named = []
 for path in glob.glob(sys.argv[1] + "/**/*.xml", recursive=True):
     try:
         root = ET.parse(path).getroot()
@@ -63,7 +64,18 @@ for path in glob.glob(sys.argv[1] + "/**/*.xml", recursive=True):
     for s in suites:
         tests += int(s.get("tests", 0)); failures += int(s.get("failures", 0))
         errors += int(s.get("errors", 0)); skipped += int(s.get("skipped", s.get("disabled", 0)) or 0)
+        # Name every failing case here, at the end, where a CI log's tail still shows it.
+        for case in s.iter("testcase"):
+            bad = case.find("failure")
+            if bad is None:
+                bad = case.find("error")
+            if bad is not None:
+                text = (bad.get("message") or bad.text or "").strip().splitlines()
+                named.append(f"FAILED {case.get('classname', '')}.{case.get('name', '')} "
+                             f"({path.split('test_results/')[-1]}): {text[0][:160] if text else ''}")
 failed = failures + errors
+for line in named[:20]:
+    print(line)
 print(f"total: {tests - failed - skipped} passed, {failed} failed, {skipped} skipped")
 PYEOF
 exit $status
