@@ -33,3 +33,12 @@ robot_collision_speed: 0.05
 # time: stopped while a collision-free way to the goal is open among the people present. m/s, > 0.
 # Default 0.05.
 freeze_speed: 0.05
+# loop_angle, loop_window, loop_speed, loop_moving_fraction: a full-speed loop (the `loops` metric,
+# social_eval.core.loops) is a window of at most loop_window in which the robot's true heading spans at
+# least loop_angle while it drives faster than loop_speed in at least loop_moving_fraction of the
+# samples. rad in [pi, 4 pi] (default 4.712 = 270 deg); s > 0 (default 12); m/s >= 0 (default 0.2);
+# (0, 1] (default 0.7).
+loop_angle: 4.71238898
+loop_window: 12.0
+loop_speed: 0.2
+loop_moving_fraction: 0.7

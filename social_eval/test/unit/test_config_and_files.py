@@ -27,7 +27,9 @@ def test_bad_eval_parameters_are_refused_with_the_key_named(tmp_path):
     path = tmp_path / "e.yaml"
     for text, key in (("discomfort_distance: -1\n", "discomfort_distance"),
                       ("intrusion_cost_threshold: 300\n", "intrusion_cost_threshold"),
-                      ("stop_on_collision: 1\n", "stop_on_collision"), ("typo: 1\n", "typo")):
+                      ("stop_on_collision: 1\n", "stop_on_collision"), ("typo: 1\n", "typo"),
+                      ("loop_angle: 3.0\n", "loop_angle"), ("loop_window: 0\n", "loop_window"),
+                      ("loop_speed: -0.1\n", "loop_speed"), ("loop_moving_fraction: 1.5\n", "loop_moving_fraction")):
         path.write_text(text)
         with pytest.raises(ParameterError, match=key):
             load_eval_params(path)

@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Union
 
 from social_common.params import from_mapping, require
+from social_eval.core.loops import LoopParams
 from social_common.yaml_files import read_yaml_mapping
 
 
@@ -38,6 +39,15 @@ class EvalParams:
     freeze_speed : float
         m/s; the robot counts as stopped below this speed (and below 0.1 rad/s) for the freezing time
         (stopped while a way to the goal is open); see social_eval.core.freezing.
+    loop_angle : float
+        rad; a loop is a heading span of at least this within ``loop_window`` while moving (270 deg);
+        see social_eval.core.loops.
+    loop_window : float
+        s; the longest a loop may take.
+    loop_speed : float
+        m/s; the robot counts as moving for a loop above this speed.
+    loop_moving_fraction : float
+        fraction of a loop window's samples that must be moving, (0, 1].
     """
 
     intrusion_cost_threshold: float = 64.0
@@ -48,6 +58,10 @@ class EvalParams:
     time_limit: float = 0.0
     robot_collision_speed: float = 0.05
     freeze_speed: float = 0.05
+    loop_angle: float = 4.71238898
+    loop_window: float = 12.0
+    loop_speed: float = 0.2
+    loop_moving_fraction: float = 0.7
 
     def validate(self) -> None:
         """Raise ParameterError naming the key on a bad value."""
@@ -63,6 +77,19 @@ class EvalParams:
         for name in ("robot_collision_speed", "freeze_speed"):
             value = getattr(self, name)
             require(math.isfinite(value) and value > 0.0, name, f"must be > 0 m/s, got {value}")
+        require(math.isfinite(self.loop_angle) and math.pi <= self.loop_angle <= 4.0 * math.pi, "loop_angle",
+                f"must be in [pi, 4 pi] rad (a U-turn is pi), got {self.loop_angle}")
+        require(math.isfinite(self.loop_window) and self.loop_window > 0.0, "loop_window",
+                f"must be > 0 s, got {self.loop_window}")
+        require(math.isfinite(self.loop_speed) and self.loop_speed >= 0.0, "loop_speed",
+                f"must be >= 0 m/s, got {self.loop_speed}")
+        require(math.isfinite(self.loop_moving_fraction) and 0.0 < self.loop_moving_fraction <= 1.0,
+                "loop_moving_fraction", f"must be in (0, 1], got {self.loop_moving_fraction}")
+
+    def loop_params(self) -> LoopParams:
+        """The loop thresholds as social_eval.core.loops wants them."""
+        return LoopParams(angle=self.loop_angle, window=self.loop_window, speed=self.loop_speed,
+                          moving_fraction=self.loop_moving_fraction)
 
 
 def load_eval_params(path: Union[str, Path]) -> EvalParams:

@@ -26,6 +26,8 @@ Definitions (distances in map, m; times in simulated s; only samples from the go
 * freezing time: s stopped while a collision-free way to the goal was open among the people present
   (social_eval.core.freezing); needs the scenario's world (NaN without it).
 * scan -> cmd_vel latency: median and 99th percentile (ms) of the navigator's ``~cmd_latency``.
+* loops: full-speed loops of the true robot (heading spanning ``loop_angle`` within ``loop_window``
+  while faster than ``loop_speed``; social_eval.core.loops).
 """
 from __future__ import annotations
 
@@ -39,6 +41,7 @@ from social_eval.core.collisions import judge_contacts
 from social_eval.core.episode import END_ABORTED, END_GOAL, END_SHUTDOWN, EpisodeTrace, goal_distance
 from social_eval.core.eval_params import EvalParams
 from social_eval.core.freezing import FreezingParams, freezing_time
+from social_eval.core.loops import count_loops
 from social_eval.core.personal_space import PersonalSpaceParams, max_personal_space_cost
 
 OUTCOME_SUCCESS = "success"
@@ -98,6 +101,7 @@ class EpisodeMetrics:
     latency_p50_ms: float = NAN  # scan -> cmd_vel
     latency_p99_ms: float = NAN
     contact_tracked_for: float = NAN  # s, shortest time a touched person had been tracked (collisions.py)
+    loops: int = 0               # full-speed loops (loops.py)
 
     def to_dict(self) -> Dict[str, Any]:
         """Plain JSON-friendly mapping (NaN stays NaN; the report writes it as null)."""
@@ -260,4 +264,5 @@ def compute_metrics(trace: EpisodeTrace, space: PersonalSpaceParams, params: Eva
         latency_p50_ms=float(np.median(latencies) * 1e3) if len(latencies) else NAN,
         latency_p99_ms=float(np.percentile(latencies, 99) * 1e3) if len(latencies) else NAN,
         contact_tracked_for=min((j.tracked_for for j in judged if j.with_person and math.isfinite(j.tracked_for)),
-                                default=NAN))
+                                default=NAN),
+        loops=count_loops(t, trace.robot_pose[mask, 2], twist[:, 0], params.loop_params()) if len(twist) else 0)

@@ -61,6 +61,7 @@ class CategoryRow:
     freezing_time_mean: float      # s
     latency_p50_ms: float          # median over episodes of each episode's p50
     latency_p99_ms: float          # median over episodes of each episode's p99
+    loop_episodes: int = 0         # episodes with a full-speed loop (core/loops.py)
 
 
 def _row(category: str, social: bool, ms: Sequence[EpisodeMetrics],
@@ -88,7 +89,8 @@ def _row(category: str, social: bool, ms: Sequence[EpisodeMetrics],
         omega_flips_median=median(float(m.omega_sign_flips) for m in ms),
         freezing_time_median=median(m.freezing_time for m in ms),
         freezing_time_mean=mean(m.freezing_time for m in ms),
-        latency_p50_ms=median(m.latency_p50_ms for m in ms), latency_p99_ms=median(m.latency_p99_ms for m in ms))
+        latency_p50_ms=median(m.latency_p50_ms for m in ms), latency_p99_ms=median(m.latency_p99_ms for m in ms),
+        loop_episodes=sum(m.loops > 0 for m in ms))
 
 
 def category_rows(metrics: Sequence[EpisodeMetrics], categories: Mapping[str, str]) -> List[CategoryRow]:
@@ -137,6 +139,7 @@ COLUMNS = (
     ("min dist med (m)", lambda r: _f(r.min_distance_median)),
     ("jerk ω med (rad/s³)", lambda r: _f(r.angular_jerk_median, 1) + _ratio(r.angular_jerk_ratio)),
     ("ω flips med", lambda r: _f(r.omega_flips_median, 1)),
+    ("loops (episodes)", lambda r: str(r.loop_episodes)),
     ("freezing mean / med (s)", lambda r: f"{_f(r.freezing_time_mean, 1)} / {_f(r.freezing_time_median, 1)}"),
     ("latency p50 / p99 (ms)", lambda r: f"{_f(r.latency_p50_ms, 0)} / {_f(r.latency_p99_ms, 0)}"),
 )
