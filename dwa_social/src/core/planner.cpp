@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -483,6 +484,13 @@ PlanResult Planner::backUpIfCornered(const Pose2& robot, double v, double w, con
   return b;
 }
 
+void Planner::endEvasion(const char* note)
+{
+  if (evading_)
+    log_notes_.push_back(note);
+  evading_ = false;
+}
+
 PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const social_layer::core::GridView& grid)
 {
   candidate_count_ = 0;
@@ -502,6 +510,7 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
     xy_latched_ = true;
   if (within_xy || xy_latched_)
   {
+    endEvasion("evasion over: the robot is at the goal");
     if (std::fabs(std::remainder(goal_.theta - robot.theta, 2.0 * M_PI)) <= params_.goal.yaw_goal_tolerance)
       return zeroResult(PlanStatus::kGoalReached, "");
     rememberCommand(false, 0.0);  // rotating in place is not a planned sample: no jerk memory
@@ -583,9 +592,7 @@ PlanResult Planner::computeCommand(const Pose2& robot, double v, double w, const
     rememberCommand(true, r.w);
     return r;
   }
-  if (evading_)
-    log_notes_.push_back("evasion over: no person is predicted to come too near with the normal command");
-  evading_ = false;
+  endEvasion("evasion over: no person is predicted to come too near with the normal command");
   if (best < 0)
   {
     rememberCommand(false, 0.0);
@@ -626,8 +633,8 @@ int Planner::evasiveCandidate(const Pose2& robot, double v, double w, int best, 
   {
     // only trajectories nothing but the prediction or heading/max_angle refused (no obstacle, admissible,
     // no oscillation): getting out of a walker's way may take a turn that a loop guard refuses otherwise
-    if (table_.rejected(i) && std::string(table_.rejection(i).critic) != "predicted_social" &&
-        std::string(table_.rejection(i).critic) != "heading")
+    if (table_.rejected(i) && std::strcmp(table_.rejection(i).critic, "predicted_social") != 0 &&
+        std::strcmp(table_.rejection(i).critic, "heading") != 0)
       continue;
     const double d = minPredictedDistance(candidates_[i], people_, horizon, look_ahead, params_.evasion_time_step);
     if (d > pick_distance)

@@ -357,6 +357,31 @@ TEST(Planner, EvasionNoteSaysOnceWhenItBeginsAndWhenItEnds)
   EXPECT_TRUE(planner.takeLogNotes().empty());
 }
 
+// An evasion that ends because the robot arrived (the goal branch returns before the evasion is judged)
+// still gets its closing line, once.
+TEST(Planner, EvasionNoteEndsWhenTheRobotReachesTheGoal)
+{
+  const PredictedPerson walker{ social_layer::core::PersonState{ 1.4, 3.5, 0.0, -1.0 }, 0.0 };
+  Costmap m(100, 100, 0.05, 0.0, 0.0, costs::FREE_SPACE);
+  PlannerParams p = params();
+  p.evasion_reverse_speed = 0.2;
+  p.evasion_time_step = 0.1;
+  Planner planner = makePlanner(p);
+  const Pose2 goal{ 4.5, 2.5, 0.0 };
+  planner.setGoal(goal);
+  planner.setPeople({ walker });
+  const PlanResult first = planner.computeVelocityCommands(Pose2{ 1.0, 2.5, 0.0 }, 0.0, 0.0, m.view());
+  ASSERT_NE(first.reason.find("evading"), std::string::npos) << first.reason;
+  ASSERT_EQ(planner.takeLogNotes().size(), 1u);
+  const PlanResult at_goal = planner.computeVelocityCommands(goal, 0.0, 0.0, m.view());
+  EXPECT_EQ(at_goal.status, PlanStatus::kGoalReached);
+  std::vector<std::string> notes = planner.takeLogNotes();
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0], "evasion over: the robot is at the goal");
+  planner.computeVelocityCommands(goal, 0.0, 0.0, m.view());
+  EXPECT_TRUE(planner.takeLogNotes().empty());
+}
+
 TEST(Planner, FastTowardsAnObstacleBeyondTheHorizonIsNotAdmissible)
 {
   // A short horizon: the wall is beyond the simulated arc but within the braking distance.

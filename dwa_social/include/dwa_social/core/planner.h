@@ -134,6 +134,8 @@ private:
   //! (or standing still, best < 0) does lets a predicted person come within the rejection distance.
   //! Candidates past candidateCount() in candidates() are the reversing ones it rolled out.
   int evasiveCandidate(const Pose2& robot, double v, double w, int best, double& kept_distance);
+  //! The last cycle evaded and this one does not: one log note saying why (nothing otherwise).
+  void endEvasion(const char* note);
   //! The evasion's reversing candidates (evasion_reverse_speed > 0): the reversing part of V_d from (v, w),
   //! appended to candidates_ after candidate_count_; each must be free of the footprint and admissible.
   //! Returns the index of the one keeping the largest predicted distance above `pick_distance` (which it
