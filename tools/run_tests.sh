@@ -48,6 +48,9 @@ SMOKE_SUITE_DIR="$SMOKE" "$PY" -m pytest -q -p no:cacheprovider --junitxml="$RES
   "$ROOT/social_eval/test/smoke" 2>&1 | tail -n 5
 if [ "${PIPESTATUS[0]}" -ne 0 ]; then echo "smoke suite checks failed"; status=1; fi
 
+# Whole-episode rostests may retry once (retry="1"); say so, so that a flaky test stays visible.
+grep -E 'failed, retrying' "$BUILD/run_tests.log" | sed 's/^/retried: /' | head -n 10
+
 # One total over every JUnit file (pytest, gtest, rostest, smoke suite).
 "$PY" - "$RESULTS" <<'PYEOF'
 import glob, sys, xml.etree.ElementTree as ET
