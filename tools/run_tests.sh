@@ -25,6 +25,8 @@ rc=${PIPESTATUS[0]}
 if [ "$rc" -ne 0 ]; then echo "pytest: exit code $rc"; status=1; fi
 
 echo "=== gtest + rostest (catkin run_tests) ==="
+mkdir -p "$ROS_LOG_DIR"
+STARTED="$(mktemp)"  # rostest logs newer than this are this run's
 rm -rf "$RESULTS"/social_layer "$RESULTS"/dwa_social "$RESULTS"/human_tracker "$RESULTS"/social_sim
 make --no-print-directory -C "$BUILD" -j1 run_tests > "$BUILD/run_tests.log" 2>&1
 rc=$?
@@ -48,8 +50,11 @@ SMOKE_SUITE_DIR="$SMOKE" "$PY" -m pytest -q -p no:cacheprovider --junitxml="$RES
   "$ROOT/social_eval/test/smoke" 2>&1 | tail -n 5
 if [ "${PIPESTATUS[0]}" -ne 0 ]; then echo "smoke suite checks failed"; status=1; fi
 
-# Whole-episode rostests may retry once (retry="1"); say so, so that a flaky test stays visible.
-grep -E 'failed, retrying' "$BUILD/run_tests.log" | sed 's/^/retried: /' | head -n 10
+# Whole-episode rostests may retry once (retry="1"); rostest writes that only to its own log, so say it
+# here, so that a flaky test stays visible.
+find "$ROS_LOG_DIR" -name 'rostest-*.log' -newer "$STARTED" -exec grep -h 'failed, retrying' {} + 2>/dev/null \
+  | sed 's/^/retried: /' | head -n 10
+rm -f "$STARTED"
 
 # One total over every JUnit file (pytest, gtest, rostest, smoke suite).
 "$PY" - "$RESULTS" <<'PYEOF'
