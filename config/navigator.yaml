@@ -238,6 +238,11 @@ DWASocialPlannerROS:
   # before then is missed). s, [0, 10], 0 = at the poses only; default 0 (0.1 on the crowd tuning worlds:
   # more successes and fewer contacts, but more of them the robot's; see dwa_social/README.md).
   evasion_time_step: 0.0
+  # Hysteresis of the evasion: once evading, the robot returns to the normal command only when that keeps
+  # every predicted person beyond the too-close distance + this margin (starting an evasion is unchanged).
+  # m, [0, 2], 0 = none; default 0 (the evasion flaps: of 155 evasions on session 14's tuning worlds, 78
+  # lasted one control cycle; 0.2 steadied it in session 15 but won fewer episodes; dwa_social/README.md).
+  evasion_release_margin: 0.0
   # Social speed limit (V_s near people): the forward speed limit falls linearly with the centre distance
   # to the nearest tracked person ahead (not behind the robot), from max_vel_x at people_slow_distance to
   # people_slow_speed at contact (robot circumscribed radius + body_radius). m, [0, 20], 0 = off, default 0.

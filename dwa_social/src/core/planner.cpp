@@ -625,7 +625,9 @@ int Planner::evasiveCandidate(const Pose2& robot, double v, double w, int best, 
                                                    look_ahead, params_.evasion_time_step)
                             : minPredictedDistanceStanding(robot, std::max(any.duration(), look_ahead), any.dt,
                                                            people_, horizon);
-  if (kept_distance > reach)
+  // hysteresis: an evasion under way ends only with evasion_release_margin to spare
+  const double release = evading_ ? reach + params_.evasion_release_margin : reach;
+  if (kept_distance > release)
     return -1;  // nobody comes too near with the normal command
   int pick = -1;
   double pick_distance = kept_distance + kEvasionGain;

@@ -36,6 +36,8 @@ void PlannerParams::validate() const
                "in [0, 10] (s)");
   requireParam(evasion_reverse_speed >= 0.0 && evasion_reverse_speed <= 2.0, "evasion_reverse_speed",
                evasion_reverse_speed, "in [0, 2] (m/s)");
+  requireParam(evasion_release_margin >= 0.0 && evasion_release_margin <= 2.0, "evasion_release_margin",
+               evasion_release_margin, "in [0, 2] (m)");
   social_speed.validate();
   requireParam(command_hysteresis >= 0.0 && std::isfinite(command_hysteresis), "command_hysteresis",
                command_hysteresis, ">= 0 (objective units)");

@@ -95,7 +95,9 @@ const std::set<std::string>& plannerKeys()
       "sim_time", "sim_granularity", "angular_sim_granularity", "time_granularity", "vx_samples", "vth_samples", "xy_goal_tolerance",
       "yaw_goal_tolerance", "latch_xy_goal_tolerance", "rotate_gain", "clearance_max", "unknown_is_lethal",
       "prediction_horizon", "predicted_social_margin", "yield_distance",
-      "jerk_lim_theta", "command_hysteresis", "evasion_look_ahead", "evasion_reverse_speed", "evasion_time_step", "people_slow_distance", "people_slow_speed", "stall_time", "stall_relax_factor", "stall_min_scale", "stall_resume_distance",
+      "jerk_lim_theta", "command_hysteresis", "evasion_look_ahead", "evasion_reverse_speed", "evasion_time_step",
+      "evasion_release_margin", "people_slow_distance", "people_slow_speed", "stall_time", "stall_relax_factor",
+      "stall_min_scale", "stall_resume_distance",
       "stall_progress_time", "stall_progress_distance", "back_up_after", "back_up_distance", "back_up_speed",
       "back_up_max", "evade_people", "critics"
     };
@@ -170,6 +172,7 @@ core::PlannerParams loadPlannerParams(const ros::NodeHandle& nh, double control_
   p.evasion_look_ahead = sp::getDouble(nh, "evasion_look_ahead", p.evasion_look_ahead);
   p.evasion_reverse_speed = sp::getDouble(nh, "evasion_reverse_speed", p.evasion_reverse_speed);
   p.evasion_time_step = sp::getDouble(nh, "evasion_time_step", p.evasion_time_step);
+  p.evasion_release_margin = sp::getDouble(nh, "evasion_release_margin", p.evasion_release_margin);
   p.social_speed.slow_distance = sp::getDouble(nh, "people_slow_distance", p.social_speed.slow_distance);
   p.social_speed.slow_speed = sp::getDouble(nh, "people_slow_speed", p.social_speed.slow_speed);
   p.stall.stall_time = sp::getDouble(nh, "stall_time", p.stall.stall_time);

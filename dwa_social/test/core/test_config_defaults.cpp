@@ -114,6 +114,7 @@ TEST(ConfigDefaults, NavigatorYamlPlannerBlockEqualsPlannerParamsDefaults)
     { "evasion_look_ahead", d.evasion_look_ahead },
     { "evasion_reverse_speed", d.evasion_reverse_speed },
     { "evasion_time_step", d.evasion_time_step },
+    { "evasion_release_margin", d.evasion_release_margin },
     { "people_slow_distance", d.social_speed.slow_distance },
     { "people_slow_speed", d.social_speed.slow_speed },
     { "progress/scale", d.weights.progress },

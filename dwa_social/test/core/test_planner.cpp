@@ -382,6 +382,45 @@ TEST(Planner, EvasionNoteEndsWhenTheRobotReachesTheGoal)
   EXPECT_TRUE(planner.takeLogNotes().empty());
 }
 
+// evasion_release_margin: an evasion under way ends only when the normal command keeps the predicted people
+// beyond the too-close distance + the margin; starting one is unchanged. The walker of the tests above makes
+// the robot evade; in the second cycle he is shifted back by dx (-x: his line crosses behind the robot). The
+// smallest dx at which the evasion of a planner without the margin is over still leaves a planner with the
+// margin evading, and one that was not evading does not start there.
+TEST(Planner, EvasionReleaseMarginHoldsAnEvasionUntilThePersonIsClearByTheMargin)
+{
+  const Pose2 robot{ 1.0, 2.5, 0.0 };
+  Costmap m(100, 100, 0.05, 0.0, 0.0, costs::FREE_SPACE);
+  const auto walkerAt = [](double dx) {
+    return PredictedPerson{ social_layer::core::PersonState{ 1.4 - dx, 3.5, 0.0, -1.0 }, 0.0 };
+  };
+  const auto secondCycle = [&](double margin, double dx, bool evade_first) {
+    PlannerParams p = params();
+    p.evasion_reverse_speed = 0.2;
+    p.evasion_time_step = 0.1;
+    p.evasion_release_margin = margin;
+    Planner planner = makePlanner(p);
+    planner.setGoal(Pose2{ 4.5, 2.5, 0.0 });
+    if (evade_first)
+    {
+      planner.setPeople({ walkerAt(0.0) });
+      const PlanResult first = planner.computeVelocityCommands(robot, 0.0, 0.0, m.view());
+      EXPECT_NE(first.reason.find("evading"), std::string::npos) << "premise: " << first.reason;
+    }
+    planner.setPeople({ walkerAt(dx) });
+    return planner.computeVelocityCommands(robot, 0.0, 0.0, m.view()).reason.find("evading") != std::string::npos;
+  };
+  double released = -1.0;
+  for (double dx = 0.05; dx <= 3.0 && released < 0.0; dx += 0.05)
+    if (!secondCycle(0.0, dx, true))
+      released = dx;
+  ASSERT_GT(released, 0.0) << "without the margin the evasion never ended";
+  std::printf("without the margin the evasion ends with the walker shifted by %.2f m\n", released);
+  EXPECT_TRUE(secondCycle(0.4, released, true)) << "with 0.4 m of margin it goes on";
+  EXPECT_FALSE(secondCycle(0.4, released, false)) << "the margin does not start an evasion";
+  EXPECT_FALSE(secondCycle(0.4, released + 2.0, true)) << "it ends once he is clear by the margin";
+}
+
 TEST(Planner, FastTowardsAnObstacleBeyondTheHorizonIsNotAdmissible)
 {
   // A short horizon: the wall is beyond the simulated arc but within the braking distance.
@@ -502,6 +541,12 @@ TEST(PlannerParams, ValidateNamesEveryBadKey)
   p = PlannerParams();
   p.yield_distance = -0.5;
   expectNamed(p, "yield_distance");
+  for (double bad : { -0.1, 2.5, std::nan("") })
+  {
+    p = PlannerParams();
+    p.evasion_release_margin = bad;
+    expectNamed(p, "evasion_release_margin");
+  }
 }
 
 // The angular-jerk window: consecutive planned commands change their angular acceleration by at most
