@@ -111,8 +111,9 @@ DWASocialPlannerROS:
     # Line-of-sight carrot: aim at the farthest point up to carrot_distance along the plan that the
     # footprint can reach in a straight line (checked every half cell against the local costmap), not at a
     # carrot behind a corner (a door's jamb reached at an angle), whose straight line points into the
-    # jamb. bool, default false.
-    line_of_sight: false
+    # jamb. bool, default true since session 15 (with social/count_wall_halo false; dwa_social/README.md,
+    # "Session 15").
+    line_of_sight: true
     # Loop guard: a forward trajectory whose end faces farther than this from the route's direction (robot ->
     # heading target, seen from the robot), and farther than the robot faces now, is rejected: no full-speed
     # loops among people. Turning in place, reversing and arcing back toward the route are always allowed,
@@ -136,9 +137,10 @@ DWASocialPlannerROS:
     # Does the centre cell's wall halo (a cost the local costmap's inflation explains at its distance to
     # the nearest lethal cell) count as social cost? true: every cost below 253 at the centre counts, so a
     # wall's halo weighs like a personal space at this critic's weight; false: only costs the inflation
-    # does not explain (personal spaces), walls being the clearance critic's. bool, default true (false
-    # did not pass its rule on the session-13 tuning worlds; dwa_social/README.md).
-    count_wall_halo: true
+    # does not explain (personal spaces), walls being the clearance critic's. bool, default false since
+    # session 15 (with heading/line_of_sight true: 121 against 115 successes on fresh tuning worlds;
+    # dwa_social/README.md, "Session 15").
+    count_wall_halo: false
   path:
     # epsilon: distance of the predicted pose to the global plan, subtracted. >= 0, default 0.6. Live-tunable.
     scale: 0.6
@@ -235,8 +237,9 @@ DWASocialPlannerROS:
   evasion_reverse_speed: 0.0
   # The evasion samples each trajectory's predicted distances at least this often, between rollout poses
   # farther apart in time (standing still is one pose at sim_time: a walker crossing through the robot
-  # before then is missed). s, [0, 10], 0 = at the poses only; default 0 (0.1 on the crowd tuning worlds:
-  # more successes and fewer contacts, but more of them the robot's; see dwa_social/README.md).
+  # before then is missed). s, [0, 10], 0 = at the poses only; default 0 (0.1: session 10, more successes
+  # and fewer contacts but more of them the robot's; session 15, 121 against 115 successes and 3 against 4
+  # robot's, tied with the new defaults, which won on fewer robot's contacts; see dwa_social/README.md).
   evasion_time_step: 0.0
   # Hysteresis of the evasion: once evading, the robot returns to the normal command only when that keeps
   # every predicted person beyond the too-close distance + this margin (starting an evasion is unchanged).

@@ -222,6 +222,10 @@ Planner cornerPlanner(double back_up_after)
   p.limits.acc_lim_x = 1.0;  // from standstill the window reaches 0.1 m/s (social_sim's base)
   p.limits.acc_lim_theta = 2.0;
   p.back_up.after = back_up_after;
+  // The plan runs through the box (a stale plan: nothing replans here). The line-of-sight carrot (a default
+  // since session 15) would aim at the last visible plan point, and the robot would wander off instead of
+  // standing cornered; the back-up is about a robot that stands, so this scenario keeps the fixed carrot.
+  p.carrot_line_of_sight = false;
   Planner planner(p);
   planner.setFootprint(social_layer::core::makeCircularFootprint(0.2));
   planner.setGoal(Pose2{ 4.0, 2.5, 0.0 });

@@ -89,11 +89,12 @@ TEST(VisibleCarrot, WhenNoPointOfThePlanIsVisibleItIsTheUsualCarrot)
 }
 
 // Closed loop (scenario_world.h: global planner, DWA, unicycle; no people) through a 0.9 m door, starting
-// 0.35-0.45 m before the lower jamb at an angle, 30 s each. Today's objective stands before the door in
-// many starts: the social term counts the jamb's halo at the centre cell (weight 8, normalised by the
+// 0.35-0.45 m before the lower jamb at an angle, 30 s each. The objective up to session 14 stands before the
+// door in many starts: the social term counts the jamb's halo at the centre cell (weight 8, normalised by the
 // largest candidate), so every way past the jamb loses to standing until the stall relaxation has halved
 // the weight a few times. Not counting the halo lets the robot through; the line-of-sight carrot then
-// keeps it from aiming into the jamb. Both (session 13's candidate D) reach the goal from every start.
+// keeps it from aiming into the jamb. Both (session 13's candidate D, the defaults since session 15) reach the
+// goal from every start.
 TEST(VisibleCarrot, ClosedLoopStartsBesideAJambReachTheGoalThroughTheDoor)
 {
   using scenario::Box;
@@ -109,7 +110,7 @@ TEST(VisibleCarrot, ClosedLoopStartsBesideAJambReachTheGoalThroughTheDoor)
     double time = 0.0;  // s, summed (30 s for a miss)
     double min_wall = 1e9;  // m, robot centre to a wall
   };
-  Config configs[] = { { "today (halo counted, fixed carrot)", true, false },
+  Config configs[] = { { "halo counted, fixed carrot (to session 14)", true, false },
                        { "line of sight only", true, true },
                        { "halo not counted only", false, false },
                        { "both", false, true } };
@@ -138,7 +139,7 @@ TEST(VisibleCarrot, ClosedLoopStartsBesideAJambReachTheGoalThroughTheDoor)
   for (const Config& c : configs)
     std::printf("%-36s reached %2d of %d, %.0f s in total, closest to a wall %.3f m\n", c.name, c.reached, n, c.time,
                 c.min_wall);
-  EXPECT_LT(configs[0].reached, n - 3) << "premise: today's objective should stand before the door in several starts";
+  EXPECT_LT(configs[0].reached, n - 3) << "premise: the objective up to session 14 stands before the door in several starts";
   EXPECT_EQ(configs[3].reached, n);
   EXPECT_LT(configs[3].time, 0.7 * configs[0].time);
   // the walls are rasterised at the cells' centres, so a centre kept off the 253 band can come to within

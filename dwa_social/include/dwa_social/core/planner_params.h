@@ -57,8 +57,9 @@ struct PlannerParams
   double clearance_max = 1.0;  // m, "dist" when no obstacle is nearer (Fox's large constant), > 0
   double carrot_distance = 1.0;  // m, heading target this far along the global plan, > 0
   //! The heading target is the farthest point up to carrot_distance the robot can reach in a straight
-  //! line (visible_carrot.h); false: always carrot_distance along.
-  bool carrot_line_of_sight = false;
+  //! line (visible_carrot.h); false: always carrot_distance along. Default true since session 15 (with
+  //! social_count_wall_halo false: session 13's candidate D, re-run with the loop guard).
+  bool carrot_line_of_sight = true;
   //! rad, [0, pi): a forward trajectory (v > 0) whose end pose faces farther than this from the route's
   //! direction (robot -> heading target, seen from the robot) and farther than the robot does now is
   //! rejected (HeadingCritic; nothing within 0.05 m of the target): the robot may not drive a
@@ -67,7 +68,8 @@ struct PlannerParams
   double heading_max_angle = 2.0;
   double social_norm_floor = 150.0;  // cost*s, social term normalised by max(largest, floor), >= 0
   //! The social term counts the centre cell's wall halo (inflation cost) too (CostmapView::setCountWallHalo).
-  bool social_count_wall_halo = true;
+  //! Default false since session 15: walls are the clearance critic's, personal spaces the social one's.
+  bool social_count_wall_halo = false;
   double path_norm_floor = 0.5;  // m, path term normalised by max(largest, floor), >= 0
   double progress_norm_floor = 0.25;  // m, progress term normalised by max(largest |progress|, floor), >= 0
   double oscillation_reset_dist = 0.05;  // m, travel that re-allows a direction flip, > 0
