@@ -106,12 +106,15 @@ struct PlannerParams
   //! s, the evasion samples each trajectory's predicted distances at least this often, interpolating
   //! between rollout poses farther apart (standing still is one pose at sim_time, so a walker crossing
   //! through the robot before it is missed); 0 = at the poses only. Opt-in: on the crowd tuning worlds
-  //! 0.1 s gave more successes and fewer contacts but more of them the robot's (dwa_social/README.md).
+  //! 0.1 s gave more successes and fewer contacts but more of them the robot's (session 10); in session 15
+  //! it passed its rule and tied with the shipped change, which had fewer robot-caused contacts
+  //! (dwa_social/README.md).
   double evasion_time_step = 0.0;
   //! m, hysteresis of the evasion: once evading, the robot returns to the normal command only when it
   //! keeps every predicted person beyond the too-close distance + this margin (starting an evasion still
-  //! needs a person predicted within the too-close distance). 0 = no hysteresis (the evasion flapped: of
-  //! 155 evasions on session 14's tuning worlds, 78 lasted one control cycle), [0, 2].
+  //! needs a person predicted within the too-close distance). 0 = no hysteresis (the evasion flaps: of
+  //! 155 evasions on session 14's tuning worlds, 78 lasted one control cycle), [0, 2]. Opt-in: 0.2 passed
+  //! its rule in session 15 but won fewer episodes than the shipped change (dwa_social/README.md).
   double evasion_release_margin = 0.0;
   //! The forward speed limit near people ahead (social_speed_limit.h; people_slow_distance,
   //! people_slow_speed); off by default.
