@@ -38,7 +38,7 @@ freeze_speed: 0.05
 # least loop_angle while it drives faster than loop_speed in at least loop_moving_fraction of the
 # samples. rad in [pi, 4 pi] (default 4.712 = 270 deg); s > 0 (default 12); m/s >= 0 (default 0.2);
 # (0, 1] (default 0.7).
-loop_angle: 4.71238898
+loop_angle: 4.71238898038469
 loop_window: 12.0
 loop_speed: 0.2
 loop_moving_fraction: 0.7

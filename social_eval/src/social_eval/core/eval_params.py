@@ -7,8 +7,8 @@ from pathlib import Path
 from typing import Union
 
 from social_common.params import from_mapping, require
-from social_eval.core.loops import LoopParams
 from social_common.yaml_files import read_yaml_mapping
+from social_eval.core.loops import LoopParams
 
 
 @dataclass(frozen=True)
@@ -58,10 +58,10 @@ class EvalParams:
     time_limit: float = 0.0
     robot_collision_speed: float = 0.05
     freeze_speed: float = 0.05
-    loop_angle: float = 4.71238898
-    loop_window: float = 12.0
-    loop_speed: float = 0.2
-    loop_moving_fraction: float = 0.7
+    loop_angle: float = LoopParams.angle      # the loop defaults live in core/loops.py
+    loop_window: float = LoopParams.window
+    loop_speed: float = LoopParams.speed
+    loop_moving_fraction: float = LoopParams.moving_fraction
 
     def validate(self) -> None:
         """Raise ParameterError naming the key on a bad value."""
