@@ -17,10 +17,12 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def tracked_files() -> List[Path]:
-    out = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True)
-    if out.returncode != 0:
-        pytest.skip(f"not a git checkout ({out.stderr.strip()})")
-    return [ROOT / line for line in out.stdout.splitlines() if line]
+    """The workspace's git-tracked files; empty outside a git checkout (the tests then skip)."""
+    try:
+        out = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True)
+    except OSError:
+        return []
+    return [ROOT / line for line in out.stdout.splitlines() if line] if out.returncode == 0 else []
 
 
 def is_python(path: Path) -> bool:
@@ -43,6 +45,8 @@ def scripts() -> List[Path]:
 
 def test_every_executable_python_file_has_a_python_shebang():
     files = executable_python_files()
+    if not files:
+        pytest.skip("not a git checkout: the tracked files are not known")
     assert len(files) > 20, "the workspace's executable Python files were not found"
     missing = [str(p.relative_to(ROOT)) for p in files
                if not p.read_text(errors="replace").startswith("#!/usr/bin/env python3")]
